@@ -1,0 +1,99 @@
+// The mesher's public face: criteria in (paper 2.2), a tetrahedral mesh out.
+// Algorithm 1: initialize (2.3), then refine by independent sets (2.4) interleaved with
+// optimization (2.5), then perturb slivers (2.6).
+#pragma once
+
+#include "isotet/Geometry.h"
+
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace isotet {
+
+class InputComplex;
+
+/// A scalar field over space; an empty function means "use the constant".
+using ScalarField = std::function<double(const Vec3&)>;
+
+/// User criteria, paper 2.2. Lengths are absolute, in the input's units.
+struct Criteria
+{
+  double maxEdgeLength = 0;     ///< sizing; <= 0 means 5% of the bbox diagonal
+  ScalarField sizingField;      ///< overrides maxEdgeLength where set
+  double approximationError = 0; ///< <= 0 means 0.2% of the bbox diagonal
+  ScalarField approximationField;
+  double facetShapeBound = 2; ///< sigma_f max: circumradius / shortest edge of restricted facets
+  double tetShapeBound = 2;   ///< sigma_t max: same for restricted tetrahedra
+  bool preserveTopology = false;
+  bool manifoldBoundary = false;
+};
+
+enum class Optimizer
+{
+  None,
+  NaturalODT,
+  Lloyd,
+};
+
+struct MeshOptions
+{
+  Optimizer optimizer = Optimizer::None;
+  bool perturbSlivers = false;
+  int maxVertices = 1000000; ///< refinement stops, with a warning, when reached
+  int maxRounds = 10000;     ///< refinement batches, likewise
+  unsigned seed = 0;         ///< multiple-choice selection and perturbation randomness
+};
+
+/// Callbacks for long runs. Called between batches on the calling thread.
+class ProgressMonitor
+{
+public:
+  virtual ~ProgressMonitor() = default;
+  /// phase: "initialization", "refinement", ...; fraction in [0, 1] is an estimate.
+  virtual void progress(const std::string& phase, int round, double fraction) = 0;
+  virtual bool abortRequested() { return false; }
+  virtual void warning(const std::string& message) = 0;
+};
+
+struct MeshStatistics
+{
+  int rounds = 0;
+  int initialVertices = 0;
+  int insertedOnCreases = 0;
+  int insertedOnSurface = 0;
+  int insertedInVolume = 0;
+  double secondsInitialization = 0;
+  double secondsRefinement = 0;
+  double secondsOptimization = 0;
+  double secondsPerturbation = 0;
+  bool hitVertexLimit = false;
+  bool hitRoundLimit = false;
+  bool aborted = false;
+};
+
+/// The restricted Delaunay triangulation as plain arrays.
+struct TetMesh
+{
+  std::vector<Vec3> points;
+  std::vector<int> pointDimension;    ///< 0 feature vertex, 1 crease, 2 surface, 3 interior
+  std::vector<int> pointFeatureIndex; ///< feature / crease / patch index, -1 for interior
+  std::vector<std::array<int, 4>> tets; ///< positively oriented
+  std::vector<int> tetSubdomain;
+  std::vector<std::array<int, 3>> boundaryTriangles; ///< restricted facets, outward from their tet
+  std::vector<int> boundaryPatch;
+  MeshStatistics stats;
+};
+
+/// Meshes the domain bounded by the complex. Throws std::runtime_error on failure;
+/// hitting a limit or an abort returns a valid (possibly partial) mesh with stats set.
+TetMesh generateMesh(const InputComplex& complex, const Criteria& criteria,
+                     const MeshOptions& options, ProgressMonitor* monitor = nullptr);
+
+/// Dihedral angles of a tetrahedron, in degrees: minimum and maximum.
+std::array<double, 2> dihedralAngleRange(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
+/// Circumradius over shortest edge.
+double radiusEdgeRatio(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
+
+} // namespace isotet

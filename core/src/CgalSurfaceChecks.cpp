@@ -1,0 +1,125 @@
+// The input checks that need CGAL (exact predicates, Polygon Mesh Processing), and file
+// reading through CGAL's polygon-soup IO. One translation unit keeps CGAL compile time
+// in one place.
+#include "CgalSurfaceChecks.h"
+
+#include "isotet/SurfaceIO.h"
+
+#include "CgalMesh.h"
+
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Side_of_triangle_mesh.h>
+
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+
+namespace isotet::detail {
+
+namespace {
+using K = CgalKernel;
+using Point = K::Point_3;
+using Mesh = CgalSurfaceMesh;
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+std::vector<int> allTriangles(size_t n)
+{
+  std::vector<int> all(n);
+  for (size_t i = 0; i < n; ++i)
+    all[i] = static_cast<int>(i);
+  return all;
+}
+} // namespace
+
+bool collinear(const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  return CGAL::collinear(toCgal(a), toCgal(b), toCgal(c));
+}
+
+std::optional<std::pair<int, int>> findSelfIntersection(const std::vector<Vec3>& points,
+                                                        const std::vector<std::array<int, 3>>& triangles)
+{
+  Mesh mesh = makeMesh(points, triangles, allTriangles(triangles.size()));
+  std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> pairs;
+  PMP::self_intersections(mesh, std::back_inserter(pairs));
+  if (pairs.empty())
+    return std::nullopt;
+  // Report the pair with the smallest indices, so the message does not depend on the
+  // order in which the box intersection visits them.
+  std::pair<int, int> first{static_cast<int>(triangles.size()), 0};
+  for (const auto& [f, g] : pairs)
+  {
+    std::pair<int, int> p = std::minmax(static_cast<int>(f.idx()), static_cast<int>(g.idx()));
+    first = std::min(first, p);
+  }
+  return first;
+}
+
+std::vector<std::vector<bool>> componentEnclosure(const std::vector<Vec3>& points,
+                                                  const std::vector<std::array<int, 3>>& triangles,
+                                                  const std::vector<std::vector<int>>& componentTriangles)
+{
+  const size_t n = componentTriangles.size();
+  std::vector<std::vector<bool>> encloses(n, std::vector<bool>(n, false));
+  if (n < 2)
+    return encloses;
+  for (size_t a = 0; a < n; ++a)
+  {
+    Mesh mesh = makeMesh(points, triangles, componentTriangles[a]);
+    CGAL::Side_of_triangle_mesh<Mesh, K> side(mesh);
+    for (size_t b = 0; b < n; ++b)
+    {
+      if (a == b)
+        continue;
+      // Components do not intersect (checked before), so one vertex decides.
+      const Vec3& p = points[triangles[componentTriangles[b].front()][0]];
+      encloses[a][b] = side(toCgal(p)) == CGAL::ON_BOUNDED_SIDE;
+    }
+  }
+  return encloses;
+}
+
+} // namespace isotet::detail
+
+namespace isotet {
+
+SurfaceInput readSurfaceFile(const std::string& path)
+{
+  {
+    std::ifstream probe(path);
+    if (!probe)
+      throw std::runtime_error("cannot open '" + path + "'");
+    if (probe.peek() == std::ifstream::traits_type::eof())
+      throw std::runtime_error("'" + path + "' is empty");
+  }
+  std::vector<detail::CgalKernel::Point_3> pts;
+  std::vector<std::vector<std::size_t>> polys;
+  bool ok = false;
+  try
+  {
+    ok = CGAL::IO::read_polygon_soup(path, pts, polys, CGAL::parameters::verbose(false));
+  }
+  catch (const std::exception& e)
+  {
+    throw std::runtime_error("cannot read '" + path + "': " + e.what());
+  }
+  if (!ok)
+    throw std::runtime_error("cannot read '" + path +
+                             "': unknown format, truncated or malformed file (OFF, OBJ, PLY and STL are read)");
+  SurfaceInput s;
+  s.points.reserve(pts.size());
+  for (const auto& p : pts)
+    s.points.push_back({p.x(), p.y(), p.z()});
+  s.faces.reserve(polys.size());
+  for (const auto& poly : polys)
+  {
+    std::vector<int> face;
+    for (std::size_t v : poly)
+      face.push_back(static_cast<int>(v));
+    s.faces.push_back(face);
+  }
+  return s;
+}
+
+} // namespace isotet

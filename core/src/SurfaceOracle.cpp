@@ -1,0 +1,290 @@
+// Oracle (paper 2.7): AABB trees over the input triangles (all, and per patch) and over
+// the crease segments (all, and per crease); exact-predicate inside tests per component.
+#include "isotet/SurfaceOracle.h"
+
+#include "CgalMesh.h"
+#include "isotet/InputComplex.h"
+
+#include <CGAL/AABB_segment_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Side_of_triangle_mesh.h>
+
+#include <algorithm>
+#include <iterator>
+#include <limits>
+
+namespace isotet {
+
+namespace {
+using K = detail::CgalKernel;
+using Point = K::Point_3;
+using Segment = K::Segment_3;
+using Ray = K::Ray_3;
+using Triangle = K::Triangle_3;
+using detail::fromCgal;
+using detail::toCgal;
+
+/// A tree over a subset of triangles; `ids[i]` is the input index of `shapes[i]`.
+template <class Shape, template <class, class> class PrimitiveT>
+struct IndexedTree
+{
+  using Primitive = PrimitiveT<K, typename std::vector<Shape>::const_iterator>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
+  std::vector<Shape> shapes;
+  std::vector<int> ids;
+  Tree tree;
+
+  void build()
+  {
+    tree.insert(shapes.cbegin(), shapes.cend());
+    tree.build();
+    if (!shapes.empty())
+      tree.accelerate_distance_queries();
+  }
+  int idOf(typename std::vector<Shape>::const_iterator it) const { return ids[it - shapes.cbegin()]; }
+};
+
+template <class K_, class It>
+using TrianglePrimitive = CGAL::AABB_triangle_primitive<K_, It>;
+template <class K_, class It>
+using SegmentPrimitive = CGAL::AABB_segment_primitive<K_, It>;
+
+using TriangleTree = IndexedTree<Triangle, TrianglePrimitive>;
+using SegmentTree = IndexedTree<Segment, SegmentPrimitive>;
+
+/// A point of an intersection result (a point, or the first end of an overlap segment).
+template <class Variant>
+Point representativePoint(const Variant& v)
+{
+  if (const Point* p = boost::get<Point>(&v))
+    return *p;
+  if (const Segment* s = boost::get<Segment>(&v))
+    return s->source();
+  return Point(0, 0, 0);
+}
+
+/// Removes hits at the same place (a query through a shared edge meets both triangles).
+std::vector<SurfaceHit> sortedUnique(std::vector<SurfaceHit> hits, double tolerance)
+{
+  std::sort(hits.begin(), hits.end(), [](const SurfaceHit& a, const SurfaceHit& b) {
+    return a.parameter < b.parameter || (a.parameter == b.parameter && a.triangle < b.triangle);
+  });
+  std::vector<SurfaceHit> out;
+  for (const auto& h : hits)
+    if (out.empty() || distance(out.back().point, h.point) > tolerance)
+      out.push_back(h);
+  return out;
+}
+
+/// Inside test of one closed component.
+struct ComponentSide
+{
+  detail::CgalSurfaceMesh mesh;
+  std::unique_ptr<CGAL::Side_of_triangle_mesh<detail::CgalSurfaceMesh, K>> side;
+  Box3 box;
+};
+} // namespace
+
+struct SurfaceOracle::Trees
+{
+  TriangleTree surface;
+  std::vector<TriangleTree> patches;
+  SegmentTree creaseSegments; // ids index creaseSegmentOwner
+  std::vector<std::array<int, 2>> creaseSegmentOwner; // {crease, segment within it}
+  std::vector<SegmentTree> creases;
+  std::vector<ComponentSide> components;
+  double tolerance = 0; // distance below which two hits are the same point
+};
+
+SurfaceOracle::SurfaceOracle(const InputComplex& complex)
+  : Complex(complex)
+  , T(std::make_unique<Trees>())
+{
+  const auto& pts = complex.points();
+  const auto& tris = complex.triangles();
+  T->tolerance = 1e-12 * std::max(complex.bounds().diagonal(), std::numeric_limits<double>::min());
+  T->patches.resize(complex.patchCount());
+  for (size_t f = 0; f < tris.size(); ++f)
+  {
+    const Triangle t(toCgal(pts[tris[f][0]]), toCgal(pts[tris[f][1]]), toCgal(pts[tris[f][2]]));
+    T->surface.shapes.push_back(t);
+    T->surface.ids.push_back(static_cast<int>(f));
+    auto& patch = T->patches[complex.trianglePatches()[f]];
+    patch.shapes.push_back(t);
+    patch.ids.push_back(static_cast<int>(f));
+  }
+  T->surface.build();
+  for (auto& p : T->patches)
+    p.build();
+
+  T->creases.resize(complex.creases().size());
+  for (size_t c = 0; c < complex.creases().size(); ++c)
+  {
+    const Crease& crease = complex.creases()[c];
+    for (int i = 0; i < crease.segmentCount(); ++i)
+    {
+      const auto s = crease.segment(i);
+      const Segment seg(toCgal(pts[s[0]]), toCgal(pts[s[1]]));
+      T->creases[c].shapes.push_back(seg);
+      T->creases[c].ids.push_back(i);
+      T->creaseSegments.shapes.push_back(seg);
+      T->creaseSegments.ids.push_back(static_cast<int>(T->creaseSegmentOwner.size()));
+      T->creaseSegmentOwner.push_back({static_cast<int>(c), i});
+    }
+    T->creases[c].build();
+  }
+  T->creaseSegments.build();
+
+  for (const auto& comp : complex.components())
+  {
+    ComponentSide cs;
+    cs.mesh = detail::makeMesh(pts, tris, comp.triangles);
+    bool first = true;
+    for (int f : comp.triangles)
+      for (int v : tris[f])
+        for (int k = 0; k < 3; ++k)
+        {
+          cs.box.min[k] = first ? pts[v][k] : std::min(cs.box.min[k], pts[v][k]);
+          cs.box.max[k] = first ? pts[v][k] : std::max(cs.box.max[k], pts[v][k]);
+          first = false;
+        }
+    T->components.push_back(std::move(cs));
+  }
+  // The side objects keep a reference to their mesh: create them once the vector is final.
+  for (auto& cs : T->components)
+    cs.side = std::make_unique<CGAL::Side_of_triangle_mesh<detail::CgalSurfaceMesh, K>>(cs.mesh);
+}
+
+SurfaceOracle::~SurfaceOracle() = default;
+
+std::vector<SurfaceHit> SurfaceOracle::segmentIntersections(const Vec3& a, const Vec3& b) const
+{
+  const Segment query(toCgal(a), toCgal(b));
+  if (query.is_degenerate())
+    return {};
+  using Result = TriangleTree::Tree::Intersection_and_primitive_id<Segment>::Type;
+  std::vector<Result> results;
+  T->surface.tree.all_intersections(query, std::back_inserter(results));
+  const Vec3 d = b - a;
+  const double len2 = dot(d, d);
+  std::vector<SurfaceHit> hits;
+  for (const auto& r : results)
+  {
+    const Vec3 p = fromCgal(representativePoint(r.first));
+    const int f = T->surface.idOf(r.second);
+    hits.push_back({p, f, Complex.trianglePatches()[f], dot(p - a, d) / len2});
+  }
+  return sortedUnique(std::move(hits), T->tolerance);
+}
+
+std::vector<SurfaceHit> SurfaceOracle::rayIntersections(const Vec3& origin, const Vec3& direction) const
+{
+  const Ray query(toCgal(origin), K::Vector_3(direction[0], direction[1], direction[2]));
+  if (query.is_degenerate())
+    return {};
+  using Result = TriangleTree::Tree::Intersection_and_primitive_id<Ray>::Type;
+  std::vector<Result> results;
+  T->surface.tree.all_intersections(query, std::back_inserter(results));
+  const double len2 = dot(direction, direction);
+  std::vector<SurfaceHit> hits;
+  for (const auto& r : results)
+  {
+    const Vec3 p = fromCgal(representativePoint(r.first));
+    const int f = T->surface.idOf(r.second);
+    hits.push_back({p, f, Complex.trianglePatches()[f], dot(p - origin, direction) / len2});
+  }
+  return sortedUnique(std::move(hits), T->tolerance);
+}
+
+bool SurfaceOracle::segmentIntersectsSurface(const Vec3& a, const Vec3& b) const
+{
+  const Segment query(toCgal(a), toCgal(b));
+  return !query.is_degenerate() && T->surface.tree.do_intersect(query);
+}
+
+std::vector<CreaseHit> SurfaceOracle::polygonCreaseIntersections(const std::vector<Vec3>& polygon) const
+{
+  std::vector<CreaseHit> hits;
+  if (polygon.size() < 3 || T->creaseSegments.shapes.empty())
+    return hits;
+  using Result = SegmentTree::Tree::Intersection_and_primitive_id<Triangle>::Type;
+  // A Voronoi face is convex and planar: a fan of triangles covers it exactly.
+  for (size_t i = 1; i + 1 < polygon.size(); ++i)
+  {
+    const Triangle t(toCgal(polygon[0]), toCgal(polygon[i]), toCgal(polygon[i + 1]));
+    if (t.is_degenerate())
+      continue;
+    std::vector<Result> results;
+    T->creaseSegments.tree.all_intersections(t, std::back_inserter(results));
+    for (const auto& r : results)
+    {
+      const Vec3 p = fromCgal(representativePoint(r.first));
+      const auto [crease, segment] = T->creaseSegmentOwner[T->creaseSegments.idOf(r.second)];
+      const bool duplicate = std::any_of(hits.begin(), hits.end(), [&](const CreaseHit& h) {
+        return h.crease == crease && distance(h.point, p) <= T->tolerance;
+      });
+      if (!duplicate)
+        hits.push_back({p, crease, segment});
+    }
+  }
+  return hits;
+}
+
+namespace {
+/// Closest point in a tree whose ids are primitive indices within `feature`.
+template <class TreeT>
+ClosestPoint closestIn(const TreeT& t, const Vec3& p, int feature)
+{
+  if (t.shapes.empty())
+    return {p, -1, -1, std::numeric_limits<double>::infinity()};
+  const auto [point, it] = t.tree.closest_point_and_primitive(toCgal(p));
+  const Vec3 q = fromCgal(point);
+  return {q, t.idOf(it), feature, distance(p, q)};
+}
+} // namespace
+
+ClosestPoint SurfaceOracle::closestOnSurface(const Vec3& p) const
+{
+  ClosestPoint c = closestIn(T->surface, p, -1);
+  if (c.primitive >= 0)
+    c.feature = Complex.trianglePatches()[c.primitive];
+  return c;
+}
+
+ClosestPoint SurfaceOracle::closestOnPatch(const Vec3& p, int patch) const
+{
+  if (patch < 0 || patch >= static_cast<int>(T->patches.size()))
+    throw std::out_of_range("closestOnPatch: no patch " + std::to_string(patch));
+  return closestIn(T->patches[patch], p, patch);
+}
+
+ClosestPoint SurfaceOracle::closestOnCrease(const Vec3& p, int crease) const
+{
+  if (crease < 0 || crease >= static_cast<int>(T->creases.size()))
+    throw std::out_of_range("closestOnCrease: no crease " + std::to_string(crease));
+  return closestIn(T->creases[crease], p, crease);
+}
+
+int SurfaceOracle::subdomainAt(const Vec3& p) const
+{
+  const auto& comps = Complex.components();
+  int deepest = -1;
+  for (size_t c = 0; c < comps.size(); ++c)
+  {
+    const auto& cs = T->components[c];
+    bool inBox = true;
+    for (int k = 0; k < 3; ++k)
+      inBox = inBox && p[k] >= cs.box.min[k] && p[k] <= cs.box.max[k];
+    if (!inBox)
+      continue;
+    if ((*cs.side)(toCgal(p)) == CGAL::ON_UNBOUNDED_SIDE)
+      continue;
+    if (deepest < 0 || comps[c].depth > comps[deepest].depth)
+      deepest = static_cast<int>(c);
+  }
+  return deepest < 0 ? 0 : comps[deepest].insideSubdomain;
+}
+
+} // namespace isotet

@@ -1,0 +1,18 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# The shared test surfaces live beside the repository (../shared/data).
+get_filename_component(ISOTET_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
+set(ISOTET_SHARED_DATA_DIR "${ISOTET_SHARED_DATA_DIR}" CACHE PATH "Folder with fandisk.off, elephant.off, part.off")
+
+# Generated shapes (sphere, cube, cylinder, nested spheres) for fast tests.
+add_library(IsoTetTestShapes STATIC shapes/TestShapes.cpp)
+target_include_directories(IsoTetTestShapes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/shapes)
+target_link_libraries(IsoTetTestShapes PUBLIC IsoTet::Core)
+set_target_properties(IsoTetTestShapes PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_subdirectory(core)
+if(NOT ISOTET_CORE_ONLY)
+  add_subdirectory(filters)
+  add_subdirectory(python)
+endif()

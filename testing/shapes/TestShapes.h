@@ -1,0 +1,29 @@
+// Simple closed surfaces generated in code, for fast tests of the core and the filter.
+#pragma once
+
+#include "isotet/InputComplex.h"
+
+namespace isotet::shapes {
+
+/// Axis-aligned cube of edge `size` centred at `center`, each face an n x n grid of
+/// quads split in two; the 12 cube edges are tagged sharp. Outward oriented.
+SurfaceInput cube(double size = 1.0, const Vec3& center = {0, 0, 0}, int n = 2);
+
+/// Icosphere (subdivided icosahedron), outward unless `inward`. No sharp edges.
+SurfaceInput sphere(double radius = 1.0, const Vec3& center = {0, 0, 0}, int subdivisions = 3,
+                    bool inward = false);
+
+/// Closed cylinder along z with fan-triangulated caps; the two rim circles are sharp.
+SurfaceInput cylinder(double radius = 0.5, double height = 2.0, int segments = 32, int rings = 8);
+
+/// Outer sphere of radius 1 with an inward-facing inner sphere of radius `innerRadius`:
+/// a hollow ball whose inner sheet bounds a cavity.
+SurfaceInput nestedSpheres(double innerRadius = 0.5, bool innerBoundsCavity = true);
+
+/// Appends b to a, shifting b's indices.
+void append(SurfaceInput& a, const SurfaceInput& b);
+
+/// Exact volume enclosed by an outward oriented closed triangle surface.
+double enclosedVolume(const SurfaceInput& s);
+
+} // namespace isotet::shapes
