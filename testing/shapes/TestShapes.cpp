@@ -1,5 +1,6 @@
 #include "TestShapes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <utility>

@@ -1,0 +1,132 @@
+// Oracle (paper 2.7) queries against analytic answers.
+#include "TestShapes.h"
+#include "isotet/InputComplex.h"
+#include "isotet/SurfaceOracle.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace isotet;
+
+namespace {
+// A subdivided icosahedron of radius 1 lies within this of the unit sphere.
+constexpr double kSphereChordError = 0.02;
+} // namespace
+
+TEST(Oracle, SegmentThroughSphereHitsTwiceNearRadius)
+{
+  const InputComplex c = InputComplex::build(shapes::sphere(1, {0, 0, 0}, 4));
+  const SurfaceOracle oracle(c);
+  const auto hits = oracle.segmentIntersections({-2, 0.1, 0.05}, {2, 0.1, 0.05});
+  ASSERT_EQ(hits.size(), 2u);
+  EXPECT_LT(hits[0].parameter, hits[1].parameter);
+  const double expected = std::sqrt(1 - 0.1 * 0.1 - 0.05 * 0.05);
+  EXPECT_NEAR(hits[0].point[0], -expected, kSphereChordError);
+  EXPECT_NEAR(hits[1].point[0], expected, kSphereChordError);
+  EXPECT_EQ(hits[0].patch, 0);
+  EXPECT_TRUE(oracle.segmentIntersectsSurface({0, 0, 0}, {3, 0.2, 0}));
+  EXPECT_FALSE(oracle.segmentIntersectsSurface({0, 0, 0}, {0.5, 0.2, 0}));
+  EXPECT_TRUE(oracle.segmentIntersections({0, 0, 0}, {0.5, 0.2, 0}).empty());
+}
+
+TEST(Oracle, RayFromCentreHitsOnce)
+{
+  const InputComplex c = InputComplex::build(shapes::sphere(2, {1, 1, 1}, 4));
+  const SurfaceOracle oracle(c);
+  const Vec3 d{0.3, -0.4, 0.5};
+  const auto hits = oracle.rayIntersections({1, 1, 1}, d);
+  ASSERT_EQ(hits.size(), 1u);
+  EXPECT_NEAR(distance(hits[0].point, {1, 1, 1}), 2.0, 2 * kSphereChordError);
+  EXPECT_NEAR(hits[0].parameter * norm(d), distance(hits[0].point, {1, 1, 1}), 1e-9);
+}
+
+TEST(Oracle, SegmentThroughSharedEdgeCountsOnce)
+{
+  // The cube's faces are split along diagonals; aim at the centre of a face's diagonal.
+  const InputComplex c = InputComplex::build(shapes::cube(2, {0, 0, 0}, 1));
+  const SurfaceOracle oracle(c);
+  const auto hits = oracle.segmentIntersections({0, 0, 0}, {0, 0, 5});
+  ASSERT_EQ(hits.size(), 1u);
+  EXPECT_NEAR(hits[0].point[2], 1.0, 1e-12);
+}
+
+TEST(Oracle, ClosestPointsOnSurfacePatchAndCrease)
+{
+  const InputComplex c = InputComplex::build(shapes::cube(2, {0, 0, 0}, 2));
+  const SurfaceOracle oracle(c);
+  const ClosestPoint s = oracle.closestOnSurface({0.2, 0.3, 3});
+  EXPECT_NEAR(s.distance, 2.0, 1e-12);
+  EXPECT_NEAR(s.point[2], 1.0, 1e-12);
+  EXPECT_EQ(s.feature, c.trianglePatches()[s.primitive]);
+  // The same point projected on the patch at z = -1.
+  const int bottom = [&] {
+    for (size_t f = 0; f < c.triangles().size(); ++f)
+      if (c.points()[c.triangles()[f][0]][2] < -0.99 && c.points()[c.triangles()[f][1]][2] < -0.99 &&
+          c.points()[c.triangles()[f][2]][2] < -0.99)
+        return c.trianglePatches()[f];
+    return -1;
+  }();
+  ASSERT_GE(bottom, 0);
+  const ClosestPoint b = oracle.closestOnPatch({0.2, 0.3, 3}, bottom);
+  EXPECT_NEAR(b.point[2], -1.0, 1e-12);
+  EXPECT_NEAR(b.distance, 4.0, 1e-12);
+  EXPECT_EQ(b.feature, bottom);
+  // Each crease is one cube edge; the closest point on it is the clamped projection.
+  for (size_t k = 0; k < c.creases().size(); ++k)
+  {
+    const ClosestPoint e = oracle.closestOnCrease({0, 0, 0}, static_cast<int>(k));
+    EXPECT_NEAR(e.distance, std::sqrt(2.0), 1e-12);
+    EXPECT_EQ(e.feature, static_cast<int>(k));
+    EXPECT_GE(e.primitive, 0);
+    EXPECT_LT(e.primitive, c.creases()[k].segmentCount());
+  }
+  EXPECT_THROW(oracle.closestOnCrease({0, 0, 0}, 99), std::out_of_range);
+}
+
+TEST(Oracle, VoronoiLikePolygonMeetsCrease)
+{
+  // A square in the plane x = 0.3 spanning the cube edge y = z = 1.
+  const InputComplex c = InputComplex::build(shapes::cube(2, {0, 0, 0}, 2));
+  const SurfaceOracle oracle(c);
+  const auto hits = oracle.polygonCreaseIntersections({{0.3, 0.5, 0.5}, {0.3, 1.5, 0.5}, {0.3, 1.5, 1.5}, {0.3, 0.5, 1.5}});
+  ASSERT_EQ(hits.size(), 1u);
+  EXPECT_NEAR(hits[0].point[0], 0.3, 1e-12);
+  EXPECT_NEAR(hits[0].point[1], 1.0, 1e-12);
+  EXPECT_NEAR(hits[0].point[2], 1.0, 1e-12);
+  const auto seg = c.creases()[hits[0].crease].segment(hits[0].segment);
+  EXPECT_NEAR(c.points()[seg[0]][1], 1.0, 1e-12);
+  EXPECT_NEAR(c.points()[seg[1]][2], 1.0, 1e-12);
+  EXPECT_TRUE(oracle.polygonCreaseIntersections({{0, 0, 0}, {0.5, 0, 0}, {0, 0.5, 0}}).empty());
+}
+
+TEST(Oracle, InsideTestWithCavityAndSubdomains)
+{
+  {
+    const InputComplex c = InputComplex::build(shapes::nestedSpheres(0.5, true));
+    const SurfaceOracle oracle(c);
+    EXPECT_EQ(oracle.subdomainAt({0, 0, 0}), 0);     // cavity
+    EXPECT_EQ(oracle.subdomainAt({0.75, 0, 0}), 1);  // shell
+    EXPECT_EQ(oracle.subdomainAt({0, -0.8, 0}), 1);
+    EXPECT_EQ(oracle.subdomainAt({1.5, 0, 0}), 0);   // outside
+    EXPECT_FALSE(oracle.isInside({0.1, 0.1, 0.1}));
+  }
+  {
+    const InputComplex c = InputComplex::build(shapes::nestedSpheres(0.5, false));
+    const SurfaceOracle oracle(c);
+    EXPECT_EQ(oracle.subdomainAt({0, 0, 0}), 2);
+    EXPECT_EQ(oracle.subdomainAt({0.75, 0, 0}), 1);
+    EXPECT_EQ(oracle.subdomainAt({0, 0, 1.2}), 0);
+  }
+}
+
+TEST(Oracle, InsideTestIsExactForTinyCubeFarFromOrigin)
+{
+  // Exact predicates: a micrometre cube a million units from the origin.
+  SurfaceInput s = shapes::cube(1e-6, {1e6, -1e6, 3e5}, 2);
+  const InputComplex c = InputComplex::build(s);
+  const SurfaceOracle oracle(c);
+  EXPECT_EQ(oracle.subdomainAt({1e6, -1e6, 3e5}), 1);
+  EXPECT_EQ(oracle.subdomainAt({1e6 + 0.49e-6, -1e6, 3e5}), 1);
+  EXPECT_EQ(oracle.subdomainAt({1e6 + 0.51e-6, -1e6, 3e5}), 0);
+}
