@@ -1,0 +1,18 @@
+# isotet-mesh: the command-line mesher, built on the IsoTet::Filters VTK module.
+add_executable(isotet-mesh isotet-mesh.cxx)
+target_link_libraries(isotet-mesh PRIVATE
+  IsoTet::Filters
+  IsoTet::Core
+  VTK::CommonCore
+  VTK::CommonDataModel
+  VTK::IOGeometry
+  VTK::IOLegacy
+  VTK::IOPLY
+  VTK::IOXML)
+# The core's file reader (OFF and the other CGAL formats), when the core provides it.
+if(EXISTS "${PROJECT_SOURCE_DIR}/core/include/isotet/SurfaceIO.h")
+  target_compile_definitions(isotet-mesh PRIVATE ISOTET_HAVE_SURFACE_IO)
+else()
+  message(WARNING "isotet/SurfaceIO.h not found: isotet-mesh will not read .off files")
+endif()
+install(TARGETS isotet-mesh RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

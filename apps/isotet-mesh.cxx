@@ -1,0 +1,467 @@
+// isotet-mesh: command-line front end of vtkIsoTetMesher, and the example of using the
+// filter from C++. Reads a surface, meshes it, writes .vtu (inline binary, which Debian's
+// ParaView 5.11 reads; appended data it cannot).
+#include "vtkIsoTetMesher.h"
+
+#ifdef ISOTET_HAVE_SURFACE_IO
+#include "isotet/SurfaceIO.h"
+#endif
+
+#include "vtkAbstractPolyDataReader.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkOBJReader.h"
+#include "vtkPLYReader.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataReader.h"
+#include "vtkSTLReader.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkXMLPolyDataReader.h"
+#include "vtkXMLPolyDataWriter.h"
+#include "vtkXMLUnstructuredGridWriter.h"
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+const char* const Usage =
+  "usage: isotet-mesh INPUT -o OUTPUT.vtu [--size L] [--approx E] [--facet-ratio S]\n"
+  "         [--tet-ratio S] [--feature-angle DEG] [--optimizer nodt|lloyd|none]\n"
+  "         [--no-perturb] [--topology] [--manifold] [--seed N] [--max-vertices N]\n"
+  "         [--analyze-only] [--features OUT.vtp] [--quiet]\n"
+  "INPUT: .off .stl .obj .ply .vtp .vtk (polygonal surface; lines tag sharp edges)\n";
+
+struct Arguments
+{
+  std::string input;
+  std::string output;
+  std::string features;
+  double size = 0;
+  double approx = 0;
+  double facetRatio = 2;
+  double tetRatio = 2;
+  double featureAngle = 60;
+  int optimizer = vtkIsoTetMesher::OPTIMIZER_NATURAL_ODT;
+  bool perturb = true;
+  bool topology = false;
+  bool manifold = false;
+  int seed = 0;
+  int maxVertices = 1000000;
+  bool analyzeOnly = false;
+  bool quiet = false;
+  bool help = false;
+};
+
+double ParseNumber(const std::string& option, const std::string& text)
+{
+  size_t used = 0;
+  double value = 0;
+  try
+  {
+    value = std::stod(text, &used);
+  }
+  catch (const std::exception&)
+  {
+    used = 0;
+  }
+  if (used != text.size())
+    throw std::runtime_error(option + " expects a number, got '" + text + "'");
+  return value;
+}
+
+int ParseInteger(const std::string& option, const std::string& text)
+{
+  const double value = ParseNumber(option, text);
+  if (value != static_cast<double>(static_cast<long long>(value)) || value < 0 || value > 2147483647.0)
+    throw std::runtime_error(option + " expects a non-negative integer, got '" + text + "'");
+  return static_cast<int>(value);
+}
+
+Arguments ParseArguments(int argc, char* argv[])
+{
+  Arguments args;
+  std::vector<std::string> words(argv + 1, argv + argc);
+  for (size_t i = 0; i < words.size(); ++i)
+  {
+    const std::string& word = words[i];
+    auto value = [&]() -> const std::string& {
+      if (i + 1 >= words.size())
+        throw std::runtime_error(word + " expects a value");
+      return words[++i];
+    };
+    if (word == "-h" || word == "--help")
+      args.help = true;
+    else if (word == "-o" || word == "--output")
+      args.output = value();
+    else if (word == "--size")
+      args.size = ParseNumber(word, value());
+    else if (word == "--approx")
+      args.approx = ParseNumber(word, value());
+    else if (word == "--facet-ratio")
+      args.facetRatio = ParseNumber(word, value());
+    else if (word == "--tet-ratio")
+      args.tetRatio = ParseNumber(word, value());
+    else if (word == "--feature-angle")
+      args.featureAngle = ParseNumber(word, value());
+    else if (word == "--optimizer")
+    {
+      const std::string& name = value();
+      if (name == "nodt")
+        args.optimizer = vtkIsoTetMesher::OPTIMIZER_NATURAL_ODT;
+      else if (name == "lloyd")
+        args.optimizer = vtkIsoTetMesher::OPTIMIZER_LLOYD;
+      else if (name == "none")
+        args.optimizer = vtkIsoTetMesher::OPTIMIZER_NONE;
+      else
+        throw std::runtime_error("--optimizer expects nodt, lloyd or none, got '" + name + "'");
+    }
+    else if (word == "--no-perturb")
+      args.perturb = false;
+    else if (word == "--topology")
+      args.topology = true;
+    else if (word == "--manifold")
+      args.manifold = true;
+    else if (word == "--seed")
+      args.seed = ParseInteger(word, value());
+    else if (word == "--max-vertices")
+      args.maxVertices = ParseInteger(word, value());
+    else if (word == "--analyze-only")
+      args.analyzeOnly = true;
+    else if (word == "--features")
+      args.features = value();
+    else if (word == "--quiet")
+      args.quiet = true;
+    else if (!word.empty() && word[0] == '-')
+      throw std::runtime_error("unknown option " + word);
+    else if (args.input.empty())
+      args.input = word;
+    else
+      throw std::runtime_error("more than one input file: " + args.input + ", " + word);
+  }
+  if (args.help)
+    return args;
+  if (args.input.empty())
+    throw std::runtime_error("no input file");
+  if (args.output.empty() && !args.analyzeOnly)
+    throw std::runtime_error("no output file (-o OUTPUT.vtu), and not --analyze-only");
+  return args;
+}
+
+/// Collects the errors and warnings VTK objects report, instead of letting them print.
+class MessageCollector
+{
+public:
+  void Watch(vtkObject* object)
+  {
+    object->AddObserver(vtkCommand::ErrorEvent, this->Callback);
+    object->AddObserver(vtkCommand::WarningEvent, this->Callback);
+  }
+
+  MessageCollector()
+  {
+    this->Callback->SetClientData(this);
+    this->Callback->SetCallback([](vtkObject*, unsigned long event, void* self, void* text) {
+      auto* collector = static_cast<MessageCollector*>(self);
+      std::string message = text ? static_cast<const char*>(text) : "";
+      // Drop VTK's "ERROR: In file, line N\nclass (address): " prefix.
+      const size_t colon = message.find("): ");
+      if (colon != std::string::npos)
+        message = message.substr(colon + 3);
+      while (!message.empty() && std::isspace(static_cast<unsigned char>(message.back())))
+        message.pop_back();
+      (event == vtkCommand::ErrorEvent ? collector->Errors : collector->Warnings)
+        .push_back(message);
+    });
+  }
+
+  /// Throws the first error collected so far.
+  void ThrowIfError() const
+  {
+    if (!this->Errors.empty())
+      throw std::runtime_error(this->Errors.front());
+  }
+
+  void PrintWarnings(bool quiet)
+  {
+    if (!quiet)
+      for (const std::string& warning : this->Warnings)
+        std::cerr << "warning: " << warning << "\n";
+    this->Warnings.clear();
+  }
+
+private:
+  vtkNew<vtkCallbackCommand> Callback;
+  std::vector<std::string> Errors;
+  std::vector<std::string> Warnings;
+};
+
+std::string Extension(const std::string& path)
+{
+  const size_t dot = path.find_last_of('.');
+  std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+bool FileExists(const std::string& path)
+{
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (file)
+    std::fclose(file);
+  return file != nullptr;
+}
+
+#ifdef ISOTET_HAVE_SURFACE_IO
+/// The core's reader result as polydata: triangles, sharp edges as lines, user feature
+/// vertices as the point array FeatureVertex and patch ids as the cell array PatchId.
+vtkSmartPointer<vtkPolyData> PolyDataFromSurfaceInput(const isotet::SurfaceInput& surface)
+{
+  auto polyData = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (const auto& p : surface.points)
+    points->InsertNextPoint(p.data());
+  polyData->SetPoints(points);
+  vtkNew<vtkCellArray> polys;
+  for (const auto& face : surface.faces)
+  {
+    polys->InsertNextCell(static_cast<int>(face.size()));
+    for (int v : face)
+      polys->InsertCellPoint(v);
+  }
+  vtkNew<vtkCellArray> lines;
+  for (const auto& edge : surface.sharpEdges)
+  {
+    const vtkIdType ids[2] = { edge[0], edge[1] };
+    lines->InsertNextCell(2, ids);
+  }
+  polyData->SetPolys(polys);
+  polyData->SetLines(lines);
+  if (!surface.userFeatureVertices.empty())
+  {
+    vtkNew<vtkIntArray> flags;
+    flags->SetName("FeatureVertex");
+    flags->SetNumberOfTuples(points->GetNumberOfPoints());
+    flags->FillValue(0);
+    for (int v : surface.userFeatureVertices)
+      flags->SetValue(v, 1);
+    polyData->GetPointData()->AddArray(flags);
+  }
+  if (!surface.patchIds.empty())
+  {
+    // Cell ids run over lines first, then polygons.
+    vtkNew<vtkIntArray> patches;
+    patches->SetName("PatchId");
+    patches->SetNumberOfTuples(polyData->GetNumberOfCells());
+    patches->FillValue(-1);
+    const vtkIdType firstPoly = lines->GetNumberOfCells();
+    for (size_t i = 0; i < surface.patchIds.size(); ++i)
+      patches->SetValue(firstPoly + static_cast<vtkIdType>(i), surface.patchIds[i]);
+    polyData->GetCellData()->AddArray(patches);
+  }
+  return polyData;
+}
+#endif
+
+vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path, MessageCollector& messages)
+{
+  if (!FileExists(path))
+    throw std::runtime_error("cannot read " + path + ": no such file or not readable");
+  const std::string ext = Extension(path);
+  if (ext == "off")
+  {
+#ifdef ISOTET_HAVE_SURFACE_IO
+    return PolyDataFromSurfaceInput(isotet::readSurfaceFile(path));
+#else
+    throw std::runtime_error(
+      "cannot read " + path + ": this build has no OFF reader (isotet/SurfaceIO.h)");
+#endif
+  }
+  vtkSmartPointer<vtkAlgorithm> reader;
+  if (ext == "stl")
+  {
+    auto stl = vtkSmartPointer<vtkSTLReader>::New();
+    stl->SetFileName(path.c_str());
+    reader = stl;
+  }
+  else if (ext == "obj")
+  {
+    auto obj = vtkSmartPointer<vtkOBJReader>::New();
+    obj->SetFileName(path.c_str());
+    reader = obj;
+  }
+  else if (ext == "ply")
+  {
+    auto ply = vtkSmartPointer<vtkPLYReader>::New();
+    ply->SetFileName(path.c_str());
+    reader = ply;
+  }
+  else if (ext == "vtp")
+  {
+    auto vtp = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    vtp->SetFileName(path.c_str());
+    reader = vtp;
+  }
+  else if (ext == "vtk")
+  {
+    auto legacy = vtkSmartPointer<vtkPolyDataReader>::New();
+    legacy->SetFileName(path.c_str());
+    reader = legacy;
+  }
+  else
+  {
+    throw std::runtime_error(
+      "cannot read " + path + ": unknown extension (use .off .stl .obj .ply .vtp .vtk)");
+  }
+  messages.Watch(reader);
+  reader->Update();
+  messages.ThrowIfError();
+  auto* surface = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
+  if (!surface || surface->GetNumberOfPoints() == 0)
+    throw std::runtime_error("cannot read " + path + ": no surface in the file");
+  return surface;
+}
+
+int FieldInt(vtkFieldData* fields, const char* name)
+{
+  vtkDataArray* array = fields ? fields->GetArray(name) : nullptr;
+  return array && array->GetNumberOfTuples() > 0 ? static_cast<int>(array->GetTuple1(0)) : -1;
+}
+
+void PrintAnalysis(vtkPolyData* features)
+{
+  vtkFieldData* f = features->GetFieldData();
+  std::cout << "surface: points " << FieldInt(f, "Points") << ", triangles "
+            << FieldInt(f, "Triangles") << ", patches " << FieldInt(f, "Patches")
+            << ", creases " << FieldInt(f, "Creases") << ", corners " << FieldInt(f, "Corners")
+            << ", darts " << FieldInt(f, "Darts") << ", tips " << FieldInt(f, "Tips")
+            << ", cusps " << FieldInt(f, "Cusps") << ", components "
+            << FieldInt(f, "Components") << ", cavities " << FieldInt(f, "Cavities")
+            << ", subdomains " << FieldInt(f, "Subdomains") << "\n";
+}
+
+void PrintMeshSummary(vtkUnstructuredGrid* mesh, double seconds)
+{
+  vtkDataArray* minAngles = mesh->GetCellData()->GetArray("MinDihedralAngle");
+  vtkDataArray* maxAngles = mesh->GetCellData()->GetArray("MaxDihedralAngle");
+  double minDihedral = 180, maxDihedral = 0;
+  vtkIdType under10 = 0, under15 = 0;
+  for (vtkIdType t = 0; t < mesh->GetNumberOfCells(); ++t)
+  {
+    const double lo = minAngles->GetTuple1(t);
+    minDihedral = std::min(minDihedral, lo);
+    maxDihedral = std::max(maxDihedral, maxAngles->GetTuple1(t));
+    under10 += lo < 10 ? 1 : 0;
+    under15 += lo < 15 ? 1 : 0;
+  }
+  std::printf("mesh: vertices %lld, tets %lld, min dihedral %.2f, max dihedral %.2f, "
+              "tets under 10 deg %lld, under 15 deg %lld, seconds %.2f\n",
+    static_cast<long long>(mesh->GetNumberOfPoints()),
+    static_cast<long long>(mesh->GetNumberOfCells()), minDihedral, maxDihedral,
+    static_cast<long long>(under10), static_cast<long long>(under15), seconds);
+  std::fflush(stdout);
+}
+
+template <typename Writer, typename Data>
+void WriteBinary(Data* data, const std::string& path, MessageCollector& messages)
+{
+  vtkNew<Writer> writer;
+  messages.Watch(writer);
+  writer->SetInputData(data);
+  writer->SetFileName(path.c_str());
+  writer->SetDataModeToBinary(); // inline binary: appended data breaks Debian's ParaView
+  if (!writer->Write())
+    messages.ThrowIfError();
+  messages.ThrowIfError();
+}
+
+int Run(int argc, char* argv[])
+{
+  const Arguments args = ParseArguments(argc, argv);
+  if (args.help)
+  {
+    std::cout << Usage;
+    return 0;
+  }
+  MessageCollector messages;
+  vtkSmartPointer<vtkPolyData> surface = ReadSurface(args.input, messages);
+  messages.PrintWarnings(args.quiet);
+
+  vtkNew<vtkIsoTetMesher> mesher;
+  messages.Watch(mesher);
+  mesher->SetInputData(surface);
+  if (surface->GetPointData()->GetArray("FeatureVertex"))
+    mesher->SetInputArrayToProcess(
+      0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "FeatureVertex");
+  if (surface->GetCellData()->GetArray("PatchId"))
+    mesher->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "PatchId");
+  mesher->SetMaxEdgeLength(args.size);
+  mesher->SetApproximationError(args.approx);
+  mesher->SetFacetShapeBound(args.facetRatio);
+  mesher->SetTetShapeBound(args.tetRatio);
+  mesher->SetFeatureAngle(args.featureAngle);
+  mesher->SetOptimizer(args.optimizer);
+  mesher->SetPerturbSlivers(args.perturb);
+  mesher->SetPreserveTopology(args.topology);
+  mesher->SetManifoldBoundary(args.manifold);
+  mesher->SetSeed(args.seed);
+  mesher->SetMaxVertices(args.maxVertices);
+  mesher->SetGenerateMesh(!args.analyzeOnly);
+
+  const auto start = std::chrono::steady_clock::now();
+  mesher->Update();
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  messages.PrintWarnings(args.quiet);
+  messages.ThrowIfError();
+
+  PrintAnalysis(mesher->GetSurfaceFeaturesOutput());
+  if (!args.features.empty())
+    WriteBinary<vtkXMLPolyDataWriter>(mesher->GetSurfaceFeaturesOutput(), args.features, messages);
+  if (args.analyzeOnly)
+    return 0;
+
+  vtkUnstructuredGrid* mesh = mesher->GetOutput();
+  if (mesh->GetNumberOfCells() == 0)
+    throw std::runtime_error("the mesher produced no tetrahedra");
+  PrintMeshSummary(mesh, seconds);
+  WriteBinary<vtkXMLUnstructuredGridWriter>(mesh, args.output, messages);
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  try
+  {
+    return Run(argc, argv);
+  }
+  catch (const std::exception& error)
+  {
+    std::cerr << "error: " << error.what() << "\n";
+  }
+  catch (...)
+  {
+    std::cerr << "error: unknown exception\n";
+  }
+  return 1;
+}

@@ -1,0 +1,29 @@
+// Core results -> VTK data objects, with the arrays that tell a user what they got.
+#ifndef IsoTetOutputConversion_h
+#define IsoTetOutputConversion_h
+
+#include "isotet/InputComplex.h"
+#include "isotet/Mesher.h"
+
+class vtkPolyData;
+class vtkUnstructuredGrid;
+
+namespace isotet_vtk
+{
+
+/// Triangles with PatchId, one polyline per crease with CreaseId, one vertex cell per
+/// feature vertex with FeatureKind (0 corner, 1 dart, 2 tip, 3 cusp); each array is -1 on
+/// the other cell types. Field data: Points, Triangles, Patches, Creases, Corners, Darts,
+/// Tips, Cusps, Components, Cavities, Subdomains (one value each).
+void SurfaceFeaturesToPolyData(const isotet::InputComplex& complex, vtkPolyData* output);
+
+/// VTK_TETRA cells with SubdomainId, MinDihedralAngle, MaxDihedralAngle, RadiusEdgeRatio; points with
+/// Dimension and FeatureIndex; the run statistics as field data.
+void TetMeshToUnstructuredGrid(const isotet::TetMesh& mesh, vtkUnstructuredGrid* output);
+
+/// The restricted boundary triangles with PatchId, on the mesh's points.
+void BoundaryToPolyData(const isotet::TetMesh& mesh, vtkPolyData* output);
+
+} // namespace isotet_vtk
+
+#endif

@@ -1,0 +1,190 @@
+/**
+ * @class vtkIsoTetMesher
+ * @brief Isotropic tetrahedral mesh of the volume bounded by a closed triangle surface.
+ *
+ * Wraps the IsoTet core (Delaunay refinement interleaved with Natural-ODT optimization,
+ * then sliver perturbation). The filter only converts data and reports; all meshing
+ * happens in the core.
+ *
+ * Input port 0 (vtkPolyData): triangles bound the domain (closed, 2-manifold, no
+ * self-intersection; nested components bound sub-domains or cavities). Polygons and
+ * strips are triangulated with a warning. Line and polyline cells tag sharp edges;
+ * without any, sharp edges are detected with FeatureAngle. Optional arrays (see
+ * SetInputArrayToProcess): index 0, a point array whose nonzero values mark tip and cusp
+ * vertices; index 1, a cell array of patch ids.
+ *
+ * Input port 1 (vtkDataSet, optional): sizing field. Array index 2 is probed as the
+ * maximum edge length, array index 3 as the approximation error.
+ *
+ * Output port 0 "Tetrahedra" (vtkUnstructuredGrid of VTK_TETRA): cell arrays SubdomainId,
+ * MinDihedralAngle and
+ * MaxDihedralAngle (degrees), RadiusEdgeRatio; point arrays Dimension (0 feature vertex,
+ * 1 crease, 2 surface, 3 interior) and FeatureIndex; the run statistics as field data.
+ * Output port 1 "Boundary" (vtkPolyData): the restricted boundary triangles with PatchId.
+ * Output port 2 "Surface Features" (vtkPolyData): the analysed input, filled even when
+ * meshing fails or GenerateMesh is off: triangles with PatchId, one polyline per crease
+ * with CreaseId, one vertex cell per feature vertex with FeatureKind (0 corner, 1 dart,
+ * 2 tip, 3 cusp); each array is -1 on the other cell types. Field data holds the counts.
+ *
+ * Errors (invalid surface, meshing failure) are reported with vtkErrorMacro; the affected
+ * outputs are left empty and RequestData still succeeds, so pipelines never crash.
+ */
+#ifndef vtkIsoTetMesher_h
+#define vtkIsoTetMesher_h
+
+#include "IsoTetFiltersModule.h" // for export macro
+#include "vtkUnstructuredGridAlgorithm.h"
+
+class vtkDataArray;
+class vtkPolyData;
+
+class ISOTETFILTERS_EXPORT vtkIsoTetMesher : public vtkUnstructuredGridAlgorithm
+{
+public:
+  static vtkIsoTetMesher* New();
+  vtkTypeMacro(vtkIsoTetMesher, vtkUnstructuredGridAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum OptimizerType
+  {
+    OPTIMIZER_NONE = 0,
+    OPTIMIZER_NATURAL_ODT = 1,
+    OPTIMIZER_LLOYD = 2
+  };
+
+  ///@{
+  /**
+   * Maximum edge length (sizing), in the input's units. Values <= 0 mean automatic:
+   * 5% of the input's bounding-box diagonal. A sizing field overrides it.
+   */
+  vtkSetClampMacro(MaxEdgeLength, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MaxEdgeLength, double);
+  ///@}
+
+  ///@{
+  /**
+   * Maximum distance between restricted facets and the input surface. Values <= 0 mean
+   * automatic: 0.2% of the bounding-box diagonal.
+   */
+  vtkSetClampMacro(ApproximationError, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(ApproximationError, double);
+  ///@}
+
+  ///@{
+  /** Radius-edge bound of boundary facets (circumradius / shortest edge). Default 2. */
+  vtkSetClampMacro(FacetShapeBound, double, 1.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(FacetShapeBound, double);
+  ///@}
+
+  ///@{
+  /** Radius-edge bound of tetrahedra. Default 2. */
+  vtkSetClampMacro(TetShapeBound, double, 1.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(TetShapeBound, double);
+  ///@}
+
+  ///@{
+  /** Refine until the boundary mesh is homeomorphic to the input (paper 2.4). */
+  vtkSetMacro(PreserveTopology, bool);
+  vtkGetMacro(PreserveTopology, bool);
+  vtkBooleanMacro(PreserveTopology, bool);
+  ///@}
+
+  ///@{
+  /** Refine until every surface vertex has a topological-disk link. */
+  vtkSetMacro(ManifoldBoundary, bool);
+  vtkGetMacro(ManifoldBoundary, bool);
+  vtkBooleanMacro(ManifoldBoundary, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Dihedral angle (degrees) above which a surface edge is sharp. Used only when the
+   * input has no line cells. Default 60.
+   */
+  vtkSetClampMacro(FeatureAngle, double, 0.0, 180.0);
+  vtkGetMacro(FeatureAngle, double);
+  ///@}
+
+  ///@{
+  /** Refinement stops with a warning when the mesh reaches this many vertices. */
+  vtkSetClampMacro(MaxVertices, int, 8, VTK_INT_MAX);
+  vtkGetMacro(MaxVertices, int);
+  ///@}
+
+  ///@{
+  /** Refinement stops with a warning after this many insertion batches. */
+  vtkSetClampMacro(MaxRounds, int, 1, VTK_INT_MAX);
+  vtkGetMacro(MaxRounds, int);
+  ///@}
+
+  ///@{
+  /** Seed of the multiple-choice selection and perturbation randomness. */
+  vtkSetClampMacro(Seed, int, 0, VTK_INT_MAX);
+  vtkGetMacro(Seed, int);
+  ///@}
+
+  ///@{
+  /** Optimization interleaved with refinement. Default Natural ODT (the paper's). */
+  vtkSetClampMacro(Optimizer, int, OPTIMIZER_NONE, OPTIMIZER_LLOYD);
+  vtkGetMacro(Optimizer, int);
+  void SetOptimizerToNone() { this->SetOptimizer(OPTIMIZER_NONE); }
+  void SetOptimizerToNaturalODT() { this->SetOptimizer(OPTIMIZER_NATURAL_ODT); }
+  void SetOptimizerToLloyd() { this->SetOptimizer(OPTIMIZER_LLOYD); }
+  ///@}
+
+  ///@{
+  /** Perturb vertices of slivers after refinement (paper 2.6). Default on. */
+  vtkSetMacro(PerturbSlivers, bool);
+  vtkGetMacro(PerturbSlivers, bool);
+  vtkBooleanMacro(PerturbSlivers, bool);
+  ///@}
+
+  ///@{
+  /** Off: only analyse the input (Surface Features output); no tetrahedra. Default on. */
+  vtkSetMacro(GenerateMesh, bool);
+  vtkGetMacro(GenerateMesh, bool);
+  vtkBooleanMacro(GenerateMesh, bool);
+  ///@}
+
+  /** Connects the optional sizing field (input port 1). */
+  void SetSizingFieldConnection(vtkAlgorithmOutput* output)
+  {
+    this->SetInputConnection(1, output);
+  }
+
+  /** Output port 1 and 2, typed. */
+  vtkPolyData* GetBoundaryOutput();
+  vtkPolyData* GetSurfaceFeaturesOutput();
+
+protected:
+  vtkIsoTetMesher();
+  ~vtkIsoTetMesher() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+  double MaxEdgeLength = 0;
+  double ApproximationError = 0;
+  double FacetShapeBound = 2;
+  double TetShapeBound = 2;
+  bool PreserveTopology = false;
+  bool ManifoldBoundary = false;
+  double FeatureAngle = 60;
+  int MaxVertices = 1000000;
+  int MaxRounds = 10000;
+  int Seed = 0;
+  int Optimizer = OPTIMIZER_NATURAL_ODT;
+  bool PerturbSlivers = true;
+  bool GenerateMesh = true;
+
+private:
+  /// A user-selected array, or null for "None" / absent / an unconnected port.
+  vtkDataArray* SelectedArray(int index, vtkInformationVector** inputs, int port, int& association);
+
+  vtkIsoTetMesher(const vtkIsoTetMesher&) = delete;
+  void operator=(const vtkIsoTetMesher&) = delete;
+};
+
+#endif

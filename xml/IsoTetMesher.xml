@@ -1,0 +1,295 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="IsoTetMesher" class="vtkIsoTetMesher" label="Isotropic Tet Mesher">
+      <Documentation
+        long_help="Isotropic tetrahedral mesh of the volume bounded by a closed triangle surface."
+        short_help="Tetrahedralize a closed surface with sharp features.">
+        Meshes the volume bounded by a closed, 2-manifold, self-intersection free triangle
+        surface with IsoTet: Delaunay refinement interleaved with Natural-ODT optimization,
+        then sliver perturbation. Line and polyline cells of the input tag sharp edges;
+        without any, sharp edges are detected with the feature angle. Nested closed
+        components bound several sub-domains or cavities. Polygons and triangle strips are
+        triangulated with a warning. Outputs: "Tetrahedra" (cell arrays SubdomainId,
+        MinDihedralAngle and MaxDihedralAngle in degrees, RadiusEdgeRatio; point arrays Dimension 0 feature
+        vertex / 1 crease / 2 surface / 3 interior and FeatureIndex; run statistics in field
+        data), "Boundary" (the restricted boundary triangles with PatchId) and "Surface
+        Features" (the analysed input: triangles with PatchId, one polyline per crease with
+        CreaseId, one vertex per feature vertex with FeatureKind 0 corner, 1 dart, 2 tip,
+        3 cusp; each array is -1 on the other cell types; counts in field data). Surface
+        Features is filled even when meshing fails or is turned off.
+      </Documentation>
+
+      <OutputPort name="Tetrahedra" index="0" id="port0" />
+      <OutputPort name="Boundary" index="1" id="port1" />
+      <OutputPort name="Surface Features" index="2" id="port2" />
+
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <InputArrayDomain name="feature_vertex_array" attribute_type="point"
+          number_of_components="1" optional="1" />
+        <InputArrayDomain name="patch_id_array" attribute_type="cell"
+          number_of_components="1" optional="1" />
+        <Documentation>
+          The closed triangle surface to mesh, with optional line cells tagging sharp edges.
+        </Documentation>
+      </InputProperty>
+
+      <InputProperty name="SizingField" port_index="1" command="SetInputConnection"
+        label="Sizing Field">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataSet" />
+        </DataTypeDomain>
+        <InputArrayDomain name="field_array" attribute_type="any"
+          number_of_components="1" optional="1" />
+        <Documentation>
+          Optional dataset whose arrays give the local maximum edge length and approximation
+          error. It is probed at the points where the mesher evaluates the criteria;
+          outside its cells the value at the closest point (or cell) is used.
+        </Documentation>
+        <Hints>
+          <Optional />
+        </Hints>
+      </InputProperty>
+
+      <DoubleVectorProperty name="MaxEdgeLength" label="Max Edge Length"
+        command="SetMaxEdgeLength" number_of_elements="1" default_values="0">
+        <BoundsDomain name="bounds" mode="scaled_extent" scale_factor="0.05">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </BoundsDomain>
+        <Documentation>
+          Sizing: the longest edge wanted, in the input's units. The default is 5% of the
+          input's largest extent; 0 means automatic (5% of the bounding-box diagonal).
+          The sizing array overrides it where the sizing field is given.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <StringVectorProperty name="SizingArray" label="Sizing Array"
+        command="SetInputArrayToProcess" number_of_elements="5"
+        element_types="0 0 0 0 2" default_values="2">
+        <ArrayListDomain name="array_list" input_domain_name="field_array" none_string="None">
+          <RequiredProperties>
+            <Property name="SizingField" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          Array of the sizing field holding the maximum edge length (positive values, point
+          or cell data). None: use Max Edge Length everywhere.
+        </Documentation>
+      </StringVectorProperty>
+
+      <DoubleVectorProperty name="ApproximationError" label="Approximation Error"
+        command="SetApproximationError" number_of_elements="1" default_values="0">
+        <BoundsDomain name="bounds" mode="scaled_extent" scale_factor="0.002">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </BoundsDomain>
+        <Documentation>
+          Largest distance allowed between the boundary facets and the input surface, in the
+          input's units. The default is 0.2% of the input's largest extent; 0 means
+          automatic (0.2% of the bounding-box diagonal).
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <StringVectorProperty name="ApproximationArray" label="Approximation Array"
+        command="SetInputArrayToProcess" number_of_elements="5"
+        element_types="0 0 0 0 2" default_values="3" panel_visibility="advanced">
+        <ArrayListDomain name="array_list" input_domain_name="field_array" none_string="None">
+          <RequiredProperties>
+            <Property name="SizingField" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          Array of the sizing field holding the approximation error (positive values).
+          None: use Approximation Error everywhere.
+        </Documentation>
+      </StringVectorProperty>
+
+      <DoubleVectorProperty name="FacetShapeBound" label="Facet Shape Bound"
+        command="SetFacetShapeBound" number_of_elements="1" default_values="2">
+        <DoubleRangeDomain name="range" min="1" max="10" />
+        <Documentation>
+          Largest radius-edge ratio (circumradius over shortest edge) of boundary facets.
+          At least 1; 2 guarantees termination.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="TetShapeBound" label="Tet Shape Bound"
+        command="SetTetShapeBound" number_of_elements="1" default_values="2">
+        <DoubleRangeDomain name="range" min="1" max="10" />
+        <Documentation>
+          Largest radius-edge ratio of tetrahedra. At least 1; 2 guarantees termination.
+          Slivers can satisfy it: Perturb Slivers removes them.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="PreserveTopology" label="Preserve Topology"
+        command="SetPreserveTopology" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Keep refining until the boundary mesh has the topology of the input surface
+          (every patch, crease and feature vertex is represented).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="ManifoldBoundary" label="Manifold Boundary"
+        command="SetManifoldBoundary" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Keep refining until the boundary mesh is 2-manifold: every boundary vertex has a
+          topological-disk neighbourhood.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="FeatureAngle" label="Feature Angle"
+        command="SetFeatureAngle" number_of_elements="1" default_values="60">
+        <DoubleRangeDomain name="range" min="0" max="180" />
+        <Documentation>
+          Surface edges whose adjacent triangles' normals differ by more than this angle
+          (degrees) are sharp. Used only when the input has no line cells.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <StringVectorProperty name="FeatureVertexArray" label="Feature Vertex Array"
+        command="SetInputArrayToProcess" number_of_elements="5"
+        element_types="0 0 0 0 2" default_values="0" panel_visibility="advanced">
+        <ArrayListDomain name="array_list" input_domain_name="feature_vertex_array"
+          none_string="None">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          Point array whose nonzero values mark tip and cusp vertices: features that the
+          number of incident sharp edges cannot reveal. None: no user feature vertices.
+        </Documentation>
+      </StringVectorProperty>
+
+      <StringVectorProperty name="PatchIdArray" label="Patch Id Array"
+        command="SetInputArrayToProcess" number_of_elements="5"
+        element_types="0 0 0 0 2" default_values="1" panel_visibility="advanced">
+        <ArrayListDomain name="array_list" input_domain_name="patch_id_array"
+          none_string="None">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          Cell array of integer patch ids for the triangles. None: patches are the surface
+          regions bounded by creases.
+        </Documentation>
+      </StringVectorProperty>
+
+      <IntVectorProperty name="Optimizer" command="SetOptimizer" number_of_elements="1"
+        default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="None" />
+          <Entry value="1" text="Natural ODT" />
+          <Entry value="2" text="Lloyd" />
+        </EnumerationDomain>
+        <Documentation>
+          Vertex optimization interleaved with refinement. Natural ODT (the paper's) moves
+          vertices to improve tetrahedra and boundary facets; Lloyd moves them to the
+          centroids of their Voronoi cells; None refines only.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="PerturbSlivers" label="Perturb Slivers"
+        command="SetPerturbSlivers" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          After refinement, move vertices of slivers (flat tetrahedra) along the circumradius
+          and volume gradients, accepting moves that reduce the slivers around them.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="MaxVertices" label="Max Vertices"
+        command="SetMaxVertices" number_of_elements="1" default_values="1000000"
+        panel_visibility="advanced">
+        <IntRangeDomain name="range" min="8" max="10000000" />
+        <Documentation>
+          Refinement stops with a warning when the mesh reaches this many vertices.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="MaxRounds" label="Max Rounds"
+        command="SetMaxRounds" number_of_elements="1" default_values="10000"
+        panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="100000" />
+        <Documentation>
+          Refinement stops with a warning after this many insertion batches.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="Seed" command="SetSeed" number_of_elements="1"
+        default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" />
+        <Documentation>
+          Seed of the random choices (multiple-choice insertion, perturbation); the same seed
+          gives the same mesh.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="GenerateMesh" label="Generate Mesh"
+        command="SetGenerateMesh" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Off: only analyse the input surface (the Surface Features output shows its
+          patches, creases and feature vertices) without meshing. Useful to tune Feature
+          Angle quickly.
+        </Documentation>
+      </IntVectorProperty>
+
+      <PropertyGroup label="Sizing">
+        <Property name="MaxEdgeLength" />
+        <Property name="SizingArray" />
+      </PropertyGroup>
+      <PropertyGroup label="Approximation">
+        <Property name="ApproximationError" />
+        <Property name="ApproximationArray" />
+      </PropertyGroup>
+      <PropertyGroup label="Shape">
+        <Property name="FacetShapeBound" />
+        <Property name="TetShapeBound" />
+      </PropertyGroup>
+      <PropertyGroup label="Topology">
+        <Property name="PreserveTopology" />
+        <Property name="ManifoldBoundary" />
+      </PropertyGroup>
+      <PropertyGroup label="Features">
+        <Property name="FeatureAngle" />
+        <Property name="FeatureVertexArray" />
+        <Property name="PatchIdArray" />
+        <Property name="GenerateMesh" />
+      </PropertyGroup>
+      <PropertyGroup label="Optimization">
+        <Property name="Optimizer" />
+      </PropertyGroup>
+      <PropertyGroup label="Sliver removal">
+        <Property name="PerturbSlivers" />
+      </PropertyGroup>
+      <PropertyGroup label="Limits">
+        <Property name="MaxVertices" />
+        <Property name="MaxRounds" />
+        <Property name="Seed" />
+      </PropertyGroup>
+
+      <Hints>
+        <ShowInMenu category="IsoTet" />
+        <Visibility replace_input="0" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
