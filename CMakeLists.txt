@@ -14,7 +14,20 @@ option(BUILD_TESTING "Build the tests" ON)
 # The plugin's VTK module must be a shared library, or ParaView cannot load the plugin.
 set(BUILD_SHARED_LIBS ON)
 
+set(ISOTET_SANITIZE "" CACHE STRING "Sanitizers to instrument every target with, e.g. address,undefined")
+if(ISOTET_SANITIZE)
+  add_compile_options(-fsanitize=${ISOTET_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${ISOTET_SANITIZE})
+endif()
+option(ISOTET_FUZZ "Build the libFuzzer target testing/fuzz (clang only; instruments every target)" OFF)
+if(ISOTET_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 include(GNUInstallDirs)
+# Programs land in build/bin so that README's commands can name them.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 include(CTest)
 
 add_subdirectory(core)

@@ -7,6 +7,8 @@ PACKAGES=(
   # toolchain
   build-essential cmake ninja-build ccache git ca-certificates pkg-config
   libgtest-dev
+  # sanitizer and fuzzing builds (libFuzzer ships with clang's runtime)
+  clang libclang-rt-14-dev
   # core
   libcgal-dev libeigen3-dev libgmp-dev libmpfr-dev libboost-dev libtbb-dev
   # ParaView SDK and what its CMake package needs to configure

@@ -11,7 +11,10 @@
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Side_of_triangle_mesh.h>
 
+#include <cctype>
 #include <fstream>
+#include <limits>
+#include <sstream>
 #include <iterator>
 #include <stdexcept>
 
@@ -84,29 +87,74 @@ std::vector<std::vector<bool>> componentEnclosure(const std::vector<Vec3>& point
 
 namespace isotet {
 
-SurfaceInput readSurfaceFile(const std::string& path)
+namespace {
+std::string lowercaseExtension(const std::string& path)
 {
-  {
-    std::ifstream probe(path);
-    if (!probe)
-      throw std::runtime_error("cannot open '" + path + "'");
-    if (probe.peek() == std::ifstream::traits_type::eof())
-      throw std::runtime_error("'" + path + "' is empty");
-  }
+  const auto dot = path.find_last_of('.');
+  const auto slash = path.find_last_of("/\\");
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+    return "";
+  std::string ext = path.substr(dot + 1);
+  for (char& c : ext)
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+/// CGAL's OFF reader allocates what the header announces before reading: refuse counts
+/// that the file cannot hold (each vertex and face takes several bytes), so a corrupt
+/// header gives an error instead of an out-of-memory abort.
+void checkOffHeaderFitsSize(const std::string& bytes, const std::string& name)
+{
+  std::istringstream probe(bytes);
+  CGAL::File_scanner_OFF scanner(probe, false);
+  if (probe.fail())
+    throw std::runtime_error("cannot read '" + name + "': not an OFF file (bad header)");
+  const double needed = 6.0 * static_cast<double>(scanner.size_of_vertices()) +
+                        4.0 * static_cast<double>(scanner.size_of_facets());
+  if (needed > static_cast<double>(bytes.size()))
+    throw std::runtime_error("cannot read '" + name + "': its header announces " +
+                             std::to_string(scanner.size_of_vertices()) + " vertices and " +
+                             std::to_string(scanner.size_of_facets()) + " faces, more than the file holds");
+}
+} // namespace
+
+SurfaceInput readSurface(std::istream& in, const std::string& format, const std::string& name)
+{
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (bytes.empty())
+    throw std::runtime_error("'" + name + "' is empty");
   std::vector<detail::CgalKernel::Point_3> pts;
   std::vector<std::vector<std::size_t>> polys;
   bool ok = false;
   try
   {
-    ok = CGAL::IO::read_polygon_soup(path, pts, polys, CGAL::parameters::verbose(false));
+    std::istringstream is(bytes);
+    const auto np = CGAL::parameters::verbose(false);
+    if (format == "off")
+    {
+      checkOffHeaderFitsSize(bytes, name);
+      ok = CGAL::IO::read_OFF(is, pts, polys, np);
+    }
+    else if (format == "obj")
+      ok = CGAL::IO::read_OBJ(is, pts, polys, np);
+    else if (format == "ply")
+      ok = CGAL::IO::read_PLY(is, pts, polys, np);
+    else if (format == "stl")
+      ok = CGAL::IO::read_STL(is, pts, polys, np);
+    else
+      throw std::runtime_error("cannot read '" + name + "': unknown format '" + format +
+                               "' (OFF, OBJ, PLY and STL are read)");
+  }
+  catch (const std::runtime_error&)
+  {
+    throw;
   }
   catch (const std::exception& e)
   {
-    throw std::runtime_error("cannot read '" + path + "': " + e.what());
+    throw std::runtime_error("cannot read '" + name + "': " + e.what());
   }
   if (!ok)
-    throw std::runtime_error("cannot read '" + path +
-                             "': unknown format, truncated or malformed file (OFF, OBJ, PLY and STL are read)");
+    throw std::runtime_error("cannot read '" + name + "': truncated or malformed " + format + " file");
   SurfaceInput s;
   s.points.reserve(pts.size());
   for (const auto& p : pts)
@@ -116,10 +164,18 @@ SurfaceInput readSurfaceFile(const std::string& path)
   {
     std::vector<int> face;
     for (std::size_t v : poly)
-      face.push_back(static_cast<int>(v));
+      face.push_back(v > static_cast<std::size_t>(std::numeric_limits<int>::max()) ? -1 : static_cast<int>(v));
     s.faces.push_back(face);
   }
   return s;
+}
+
+SurfaceInput readSurfaceFile(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw std::runtime_error("cannot open '" + path + "'");
+  return readSurface(in, lowercaseExtension(path), path);
 }
 
 } // namespace isotet

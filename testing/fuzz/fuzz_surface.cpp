@@ -1,0 +1,48 @@
+// libFuzzer target over the whole input path: bytes -> OFF reader -> input complex
+// validation -> oracle -> a tiny meshing run under a small vertex bound.
+// Any crash, leak, hang or uncaught exception other than the documented errors is a bug.
+#include "isotet/InputComplex.h"
+#include "isotet/Mesher.h"
+#include "isotet/SurfaceIO.h"
+#include "isotet/SurfaceOracle.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
+{
+  std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));
+  isotet::SurfaceInput surface;
+  try
+  {
+    surface = isotet::readSurface(in, "off", "fuzz.off");
+  }
+  catch (const std::runtime_error&)
+  {
+    return 0; // refused with a message: the expected outcome for most inputs
+  }
+  if (surface.faces.size() > 2000)
+    return 0; // keep each run fast; size is not what is being fuzzed
+  surface.sharpEdges = isotet::detectSharpEdges(surface.points, surface.faces, 60);
+  try
+  {
+    const isotet::InputComplex complex = isotet::InputComplex::build(surface);
+    const isotet::SurfaceOracle oracle(complex);
+    oracle.subdomainAt(complex.points()[complex.triangles()[0][0]]);
+    isotet::MeshOptions options;
+    options.maxVertices = 60;
+    options.maxRounds = 20;
+    isotet::generateMesh(complex, isotet::Criteria{}, options);
+  }
+  catch (const isotet::InputError&)
+  {
+  }
+  catch (const std::runtime_error&)
+  {
+    // The mesher reports failures (for example a surface too small to sample) this way.
+  }
+  return 0;
+}
