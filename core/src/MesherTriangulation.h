@@ -4,6 +4,7 @@
 // translation units include it (it pulls in CGAL).
 #pragma once
 
+#include "MesherVertexKind.h"
 #include "isotet/Geometry.h"
 
 #include <CGAL/Delaunay_triangulation_3.h>
@@ -18,17 +19,6 @@ namespace isotet::detail {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
-
-/// Where a mesh vertex lies with respect to the input complex. The numeric values match
-/// TetMesh::pointDimension; Far marks the bounding-box corners that are never output.
-enum class VertexKind : signed char
-{
-  Far = -1,
-  Feature = 0,
-  Crease = 1,
-  Surface = 2,
-  Interior = 3,
-};
 
 struct VertexInfo
 {

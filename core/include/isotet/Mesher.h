@@ -24,8 +24,8 @@ struct Criteria
   ScalarField sizingField;      ///< overrides maxEdgeLength where set
   double approximationError = 0; ///< <= 0 means 0.2% of the bbox diagonal
   ScalarField approximationField;
-  double facetShapeBound = 2; ///< sigma_f max: circumradius / shortest edge of restricted facets
-  double tetShapeBound = 2;   ///< sigma_t max: same for restricted tetrahedra
+  double facetShapeBound = 2; ///< sigma_f max: circumradius / shortest edge of restricted facets; <= 0: no test
+  double tetShapeBound = 2;   ///< sigma_t max: same for restricted tetrahedra; <= 0: no test
   bool preserveTopology = false;
   bool manifoldBoundary = false;
 };
@@ -59,8 +59,9 @@ public:
 
 struct MeshStatistics
 {
-  int rounds = 0;
-  int initialVertices = 0;
+  int rounds = 0;          ///< refinement batches, relaxed ones included
+  int relaxedRounds = 0;   ///< batches of the relaxed first refinement (paper 2.3)
+  int initialVertices = 0; ///< feature vertices and crease / patch samples (no box corners)
   int insertedOnCreases = 0;
   int insertedOnSurface = 0;
   int insertedInVolume = 0;
@@ -71,6 +72,7 @@ struct MeshStatistics
   bool hitVertexLimit = false;
   bool hitRoundLimit = false;
   bool aborted = false;
+  int remainingBadElements = 0; ///< bad restricted elements left when refinement stopped
 };
 
 /// The restricted Delaunay triangulation as plain arrays.

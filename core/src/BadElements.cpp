@@ -1,0 +1,304 @@
+#include "BadElements.h"
+
+#include "RestrictedDelaunay.h"
+
+#include <algorithm>
+#include <map>
+
+namespace isotet::detail {
+
+namespace {
+
+/// Largest ratio edge length / sizing at the edge's midpoint over the given points' edges.
+template <size_t N>
+double sizeBadness(const std::array<Vec3, N>& p, const ResolvedCriteria& criteria)
+{
+  double worst = 0;
+  for (size_t i = 0; i < N; ++i)
+    for (size_t j = i + 1; j < N; ++j)
+      worst = std::max(worst, distance(p[i], p[j]) / criteria.sizeAt(0.5 * (p[i] + p[j])));
+  return worst;
+}
+
+template <size_t N>
+double shortestEdge(const std::array<Vec3, N>& p)
+{
+  double shortest = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < N; ++i)
+    for (size_t j = i + 1; j < N; ++j)
+      shortest = std::min(shortest, distance(p[i], p[j]));
+  return shortest;
+}
+
+double triangleCircumradius(const std::array<Vec3, 3>& p)
+{
+  const double a = distance(p[1], p[2]), b = distance(p[0], p[2]), c = distance(p[0], p[1]);
+  const double twiceArea = norm(cross(p[1] - p[0], p[2] - p[0]));
+  return twiceArea > 0 ? a * b * c / (2 * twiceArea) : std::numeric_limits<double>::infinity();
+}
+
+const std::vector<int>& patchesOf(const PscMembership& m, VertexHandle v)
+{
+  return m.patchesOf(v->info().kind, v->info().index);
+}
+
+const std::vector<int>& creasesOf(const PscMembership& m, VertexHandle v)
+{
+  return m.creasesOf(v->info().kind, v->info().index);
+}
+
+/// A restricted facet with what the criteria and the disk repair need.
+struct FacetView
+{
+  Facet facet;
+  std::array<VertexHandle, 3> vertices;
+  double approximationError; ///< distance circumcenter -> surface point
+};
+
+/// The link of a vertex (one edge per incident restricted facet) is a single cycle.
+bool linkIsOneCycle(const std::vector<std::array<int, 2>>& linkEdges)
+{
+  std::map<int, std::vector<int>> adjacency;
+  for (const auto& e : linkEdges)
+  {
+    adjacency[e[0]].push_back(e[1]);
+    adjacency[e[1]].push_back(e[0]);
+  }
+  if (adjacency.size() < 3)
+    return false;
+  for (const auto& [v, next] : adjacency)
+    if (next.size() != 2)
+      return false;
+  // Walk the cycle from any vertex; it must visit every link vertex.
+  const int start = adjacency.begin()->first;
+  int previous = start, current = adjacency.begin()->second[0];
+  size_t visited = 1;
+  while (current != start && visited <= adjacency.size())
+  {
+    const auto& n = adjacency[current];
+    const int next = n[0] != previous ? n[0] : n[1];
+    previous = current;
+    current = next;
+    ++visited;
+  }
+  return current == start && visited == adjacency.size();
+}
+
+class BadElementFinder
+{
+public:
+  BadElementFinder(const RestrictedDelaunay& rdt, const ResolvedCriteria& criteria, const PscMembership& membership)
+    : Rdt(rdt)
+    , Criteria(criteria)
+    , Membership(membership)
+  {
+  }
+
+  BadElements run()
+  {
+    collectEdges();
+    collectFacets();
+    if (Criteria.diskCondition())
+    {
+      checkSurfaceDisks();
+      checkCreaseDisks();
+    }
+    collectTets();
+    auto worstFirst = [](const SteinerCandidate& a, const SteinerCandidate& b) {
+      return a.score != b.score ? a.score > b.score : a.order < b.order;
+    };
+    std::sort(Result.edges.begin(), Result.edges.end(), worstFirst);
+    std::sort(Result.facets.begin(), Result.facets.end(), worstFirst);
+    return std::move(Result);
+  }
+
+private:
+  SteinerCandidate candidate(double s, const Point& p, VertexKind kind, int index, CellHandle hint)
+  {
+    SteinerCandidate c;
+    c.score = s;
+    c.point = p;
+    c.kind = kind;
+    c.index = index;
+    c.hint = hint;
+    c.order = Order++;
+    return c;
+  }
+
+  double edgeBadness(const EdgeRecord& e) const
+  {
+    const std::array<Vec3, 2> p{toVec(e.a->point()), toVec(e.b->point())};
+    const Vec3 hit = toVec(e.creasePoint);
+    double s = sizeBadness(p, Criteria);
+    s = std::max(s, distance(0.5 * (p[0] + p[1]), hit) / Criteria.approximationAt(hit));
+    if (Criteria.preserveTopology && !PscMembership::shareValue({&creasesOf(Membership, e.a), &creasesOf(Membership, e.b)}))
+      s = std::max(s, score::Topology);
+    return s;
+  }
+
+  void collectEdges()
+  {
+    for (const auto& [key, e] : Rdt.restrictedEdges())
+    {
+      const double s = edgeBadness(e);
+      if (s > 1)
+        Result.edges.push_back(candidate(s, e.creasePoint, VertexKind::Crease, e.crease, e.a->cell()));
+    }
+  }
+
+  void collectFacets()
+  {
+    for (const Facet& f : Rdt.restrictedFacets())
+    {
+      const FacetRecord& r = RestrictedDelaunay::facet(f.first, f.second);
+      const auto v = facetVertices(f.first, f.second);
+      const std::array<Vec3, 3> p{toVec(v[0]->point()), toVec(v[1]->point()), toVec(v[2]->point())};
+      const Vec3 center = toVec(CGAL::circumcenter(v[0]->point(), v[1]->point(), v[2]->point()));
+      const Vec3 hit = toVec(r.surfacePoint);
+      const double error = distance(center, hit);
+      Facets.push_back({f, v, error});
+
+      double s = sizeBadness(p, Criteria);
+      s = std::max(s, error / Criteria.approximationAt(hit));
+      if (Criteria.facetShape() > 0)
+        s = std::max(s, triangleCircumradius(p) / shortestEdge(p) / Criteria.facetShape());
+      if (Criteria.preserveTopology &&
+          !PscMembership::shareValue({&patchesOf(Membership, v[0]), &patchesOf(Membership, v[1]), &patchesOf(Membership, v[2])}))
+        s = std::max(s, score::Topology);
+      // A restricted facet with the same sub-domain on both sides (its dual edge crosses
+      // the surface twice) is not on the boundary of the restricted tets: the boundary
+      // would differ from the restricted surface, so a manifold request refines it.
+      if (Criteria.manifoldBoundary && !Rdt.separatesSubdomains(f.first, f.second))
+        s = std::max(s, score::SideConsistency);
+      if (s > 1)
+        Result.facets.push_back(candidate(s, r.surfacePoint, VertexKind::Surface, r.patch, f.first));
+    }
+  }
+
+  /// Surface vertices: the incident restricted facets must form one topological disk.
+  void checkSurfaceDisks()
+  {
+    std::map<int, std::vector<const FacetView*>> incident;
+    for (const FacetView& f : Facets)
+      for (VertexHandle v : f.vertices)
+        if (v->info().kind == VertexKind::Surface)
+          incident[v->info().id].push_back(&f);
+    for (const auto& [id, facets] : incident)
+    {
+      std::vector<std::array<int, 2>> link;
+      const FacetView* worst = facets.front();
+      for (const FacetView* f : facets)
+      {
+        std::array<int, 2> e{};
+        int k = 0;
+        for (VertexHandle w : f->vertices)
+          if (w->info().id != id)
+            e[k++] = w->info().id;
+        link.push_back(e);
+        if (f->approximationError > worst->approximationError)
+          worst = f;
+      }
+      if (!linkIsOneCycle(link))
+      {
+        const FacetRecord& r = RestrictedDelaunay::facet(worst->facet.first, worst->facet.second);
+        Result.facets.push_back(candidate(score::DiskCondition, r.surfacePoint, VertexKind::Surface, r.patch,
+                                          worst->facet.first));
+      }
+    }
+  }
+
+  /// Crease vertices: exactly two incident restricted edges (a 1-disk). Feature
+  /// vertices are exempt. The repair point is the crease point of the incident edge with
+  /// the largest error, looking at every incident edge when the crease edges miss one
+  /// (the crease then leaves through the Voronoi cell of an off-crease vertex).
+  void checkCreaseDisks()
+  {
+    std::map<int, std::vector<const EdgeRecord*>> incident;
+    for (const auto& [key, e] : Rdt.restrictedEdges())
+      for (VertexHandle v : {e.a, e.b})
+        if (v->info().kind == VertexKind::Crease)
+          incident[v->info().id].push_back(&e);
+    const Delaunay& tr = Rdt.triangulation();
+    for (auto v = tr.finite_vertices_begin(); v != tr.finite_vertices_end(); ++v)
+    {
+      if (v->info().kind != VertexKind::Crease)
+        continue;
+      const auto it = incident.find(v->info().id);
+      const size_t count = it == incident.end() ? 0 : it->second.size();
+      if (count == 2)
+        continue;
+      std::vector<EdgeRecord> options;
+      if (count > 2)
+        for (const EdgeRecord* e : it->second)
+          options.push_back(*e);
+      else
+      {
+        std::vector<Edge> edges;
+        tr.finite_incident_edges(v, std::back_inserter(edges));
+        for (const Edge& e : edges)
+        {
+          EdgeRecord r;
+          if (Rdt.dualCreaseHit(e, r))
+            options.push_back(r);
+        }
+      }
+      const EdgeRecord* worst = nullptr;
+      double worstError = -1;
+      for (const EdgeRecord& e : options)
+      {
+        const double error = distance(0.5 * (toVec(e.a->point()) + toVec(e.b->point())), toVec(e.creasePoint));
+        if (error > worstError)
+        {
+          worstError = error;
+          worst = &e;
+        }
+      }
+      if (worst)
+        Result.edges.push_back(candidate(score::DiskCondition, worst->creasePoint, VertexKind::Crease, worst->crease,
+                                         v->cell()));
+    }
+  }
+
+  void collectTets()
+  {
+    const Delaunay& tr = Rdt.triangulation();
+    for (auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c)
+    {
+      if (!RestrictedDelaunay::isRestrictedTet(c))
+        continue;
+      const double s = tetBadness(c, Criteria);
+      if (s > 1)
+        Result.tets.push_back({c, s});
+    }
+  }
+
+  const RestrictedDelaunay& Rdt;
+  const ResolvedCriteria& Criteria;
+  const PscMembership& Membership;
+  std::vector<FacetView> Facets;
+  BadElements Result;
+  int Order = 0;
+};
+
+} // namespace
+
+double tetBadness(const CellHandle& c, const ResolvedCriteria& criteria)
+{
+  const std::array<Vec3, 4> p{toVec(c->vertex(0)->point()), toVec(c->vertex(1)->point()),
+                              toVec(c->vertex(2)->point()), toVec(c->vertex(3)->point())};
+  double s = sizeBadness(p, criteria);
+  if (criteria.tetShape() > 0)
+  {
+    const double radius = distance(toVec(c->info().circumcenter), p[0]);
+    s = std::max(s, radius / shortestEdge(p) / criteria.tetShape());
+  }
+  return s;
+}
+
+BadElements findBadElements(const RestrictedDelaunay& rdt, const ResolvedCriteria& criteria,
+                            const PscMembership& membership)
+{
+  return BadElementFinder(rdt, criteria, membership).run();
+}
+
+} // namespace isotet::detail

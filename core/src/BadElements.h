@@ -1,0 +1,57 @@
+// Bad restricted elements (paper 2.4): size, approximation, shape and topology tests
+// on restricted edges, facets and tets, and the topological disk condition at surface
+// and crease vertices. Each bad element comes with its Steiner point (before the
+// encroachment rules of the independent-set construction alter it).
+#pragma once
+
+#include "MesherTriangulation.h"
+#include "PscMembership.h"
+#include "RefinementCriteria.h"
+
+#include <vector>
+
+namespace isotet::detail {
+
+class RestrictedDelaunay;
+
+/// Scores above 1 violate a criterion; larger is worse. The combinatorial criteria get
+/// fixed scores above any geometric ratio that occurs in practice, so they go first.
+namespace score {
+constexpr double DiskCondition = 3e6;
+constexpr double Topology = 2e6;
+constexpr double SideConsistency = 1e6;
+} // namespace score
+
+struct SteinerCandidate
+{
+  double score = 0;
+  Point point;
+  VertexKind kind = VertexKind::Interior; ///< where the point lies: crease, surface, interior
+  int index = -1;                         ///< its crease or patch
+  CellHandle hint;                        ///< a cell near the point, to start locating
+  int order = 0;                          ///< generation order: deterministic tie break
+};
+
+struct BadTet
+{
+  CellHandle cell;
+  double score;
+};
+
+struct BadElements
+{
+  std::vector<SteinerCandidate> edges;  ///< restricted crease edges, worst first
+  std::vector<SteinerCandidate> facets; ///< restricted facets, worst first
+  std::vector<BadTet> tets;             ///< restricted tets, in cell order
+  size_t count() const { return edges.size() + facets.size() + tets.size(); }
+  bool empty() const { return count() == 0; }
+};
+
+/// Scans the restricted triangulation (RestrictedDelaunay::update() must be current).
+BadElements findBadElements(const RestrictedDelaunay& rdt, const ResolvedCriteria& criteria,
+                            const PscMembership& membership);
+
+/// Geometric badness of a restricted tet (size, shape); <= 1 when it meets the criteria.
+double tetBadness(const CellHandle& c, const ResolvedCriteria& criteria);
+
+} // namespace isotet::detail

@@ -1,0 +1,236 @@
+#include "IndependentSet.h"
+
+#include "RestrictedDelaunay.h"
+
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
+#include <CGAL/property_map.h>
+#include <CGAL/spatial_sort.h>
+
+#include <algorithm>
+
+namespace isotet::detail {
+
+// ---------------------------------------------------------------- Steiner placement
+
+bool SteinerPlacement::conflicts(const Point& p, CellHandle hint, std::vector<CellHandle>& cells) const
+{
+  const Delaunay& tr = Rdt.triangulation();
+  Delaunay::Locate_type type;
+  int li, lj;
+  const CellHandle c = tr.locate(p, type, li, lj, hint);
+  if (type == Delaunay::VERTEX)
+    return false;
+  cells.clear();
+  std::vector<Facet> boundary;
+  tr.find_conflicts(p, c, std::back_inserter(boundary), std::back_inserter(cells));
+  return !cells.empty();
+}
+
+const FacetRecord* SteinerPlacement::encroachedFacet(const Point& p, const std::vector<CellHandle>& cells,
+                                                     CellHandle& on) const
+{
+  const FacetRecord* best = nullptr;
+  double bestRadius2 = -1;
+  for (CellHandle c : cells)
+    for (int i = 0; i < 4; ++i)
+    {
+      const FacetRecord& r = RestrictedDelaunay::facet(c, i);
+      if (!r.restricted)
+        continue;
+      const double radius2 = CGAL::squared_distance(r.surfacePoint, c->vertex((i + 1) & 3)->point());
+      if (CGAL::squared_distance(p, r.surfacePoint) < radius2 && radius2 > bestRadius2)
+      {
+        bestRadius2 = radius2;
+        best = &r;
+        on = c;
+      }
+    }
+  return best;
+}
+
+const EdgeRecord* SteinerPlacement::encroachedEdge(const Point& p, const std::vector<CellHandle>& cells) const
+{
+  const EdgeRecord* best = nullptr;
+  double bestRadius2 = -1;
+  const Delaunay& tr = Rdt.triangulation();
+  for (CellHandle c : cells)
+  {
+    if (tr.is_infinite(c))
+      continue;
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j)
+      {
+        if (!isOnCreaseOrFeature(c->vertex(i)) || !isOnCreaseOrFeature(c->vertex(j)))
+          continue;
+        const EdgeRecord* e = Rdt.restrictedEdge(c->vertex(i), c->vertex(j));
+        if (!e)
+          continue;
+        const double radius2 = CGAL::squared_distance(e->creasePoint, e->a->point());
+        if (CGAL::squared_distance(p, e->creasePoint) < radius2 && radius2 > bestRadius2)
+        {
+          bestRadius2 = radius2;
+          best = e;
+        }
+      }
+  }
+  return best;
+}
+
+bool SteinerPlacement::place(SteinerCandidate& c, std::vector<CellHandle>& region) const
+{
+  std::vector<CellHandle> cells;
+  if (!conflicts(c.point, c.hint, cells))
+    return false;
+  if (c.kind == VertexKind::Interior)
+  {
+    CellHandle on;
+    if (const FacetRecord* f = encroachedFacet(c.point, cells, on))
+    {
+      c.point = f->surfacePoint;
+      c.kind = VertexKind::Surface;
+      c.index = f->patch;
+      c.hint = on;
+      if (!conflicts(c.point, c.hint, cells))
+        return false;
+    }
+  }
+  if (c.kind == VertexKind::Surface)
+  {
+    if (const EdgeRecord* e = encroachedEdge(c.point, cells))
+    {
+      c.point = e->creasePoint;
+      c.kind = VertexKind::Crease;
+      c.index = e->crease;
+      c.hint = e->a->cell();
+      if (!conflicts(c.point, c.hint, cells))
+        return false;
+    }
+  }
+  region = cells;
+  for (CellHandle cell : cells)
+    for (int i = 0; i < 4; ++i)
+      region.push_back(cell->neighbor(i));
+  return true;
+}
+
+// ---------------------------------------------------------------- independent set
+
+bool IndependentSetBuilder::isFree(const std::vector<CellHandle>& region) const
+{
+  for (CellHandle c : region)
+    if (c->info().regionStamp == Stamp)
+      return false;
+  return true;
+}
+
+void IndependentSetBuilder::claim(const std::vector<CellHandle>& region, SteinerCandidate& c,
+                                  std::vector<SteinerInsertion>& out)
+{
+  for (CellHandle cell : region)
+    cell->info().regionStamp = Stamp;
+  out.push_back({c.point, c.kind, c.index});
+}
+
+void IndependentSetBuilder::addSorted(const std::vector<SteinerCandidate>& sorted, size_t capacity,
+                                      std::vector<SteinerInsertion>& out)
+{
+  std::vector<CellHandle> region;
+  for (SteinerCandidate c : sorted)
+  {
+    if (out.size() >= capacity)
+      return;
+    if (Placement.place(c, region) && isFree(region))
+      claim(region, c, out);
+  }
+}
+
+void IndependentSetBuilder::addTetsByMultipleChoice(const std::vector<BadTet>& tets, size_t capacity,
+                                                    std::vector<SteinerInsertion>& out)
+{
+  struct Choice
+  {
+    SteinerCandidate candidate;
+    std::vector<CellHandle> region;
+  };
+  std::vector<BadTet> pool = tets;
+  std::vector<Choice> container;
+  int order = 0;
+  while (out.size() < capacity)
+  {
+    // Drop choices that became conflicted, then refill with random non-conflicted tets.
+    container.erase(std::remove_if(container.begin(), container.end(),
+                                   [&](const Choice& ch) { return !isFree(ch.region); }),
+                    container.end());
+    while (container.size() < static_cast<size_t>(Choices) && !pool.empty())
+    {
+      const size_t k = std::uniform_int_distribution<size_t>(0, pool.size() - 1)(Random);
+      const BadTet tet = pool[k];
+      pool[k] = pool.back();
+      pool.pop_back();
+      // A claimed tet is in conflict with its own circumcenter: skip it without placing.
+      if (tet.cell->info().regionStamp == Stamp)
+        continue;
+      Choice ch;
+      ch.candidate.score = tet.score;
+      ch.candidate.point = tet.cell->info().circumcenter;
+      ch.candidate.kind = VertexKind::Interior;
+      ch.candidate.hint = tet.cell;
+      ch.candidate.order = order++;
+      if (Placement.place(ch.candidate, ch.region) && isFree(ch.region))
+        container.push_back(std::move(ch));
+    }
+    if (container.empty())
+      return;
+    auto worst = std::max_element(container.begin(), container.end(), [](const Choice& a, const Choice& b) {
+      return a.candidate.score != b.candidate.score ? a.candidate.score < b.candidate.score
+                                                    : a.candidate.order > b.candidate.order;
+    });
+    claim(worst->region, worst->candidate, out);
+    container.erase(worst);
+  }
+}
+
+std::vector<SteinerInsertion> IndependentSetBuilder::build(const BadElements& bad, size_t capacity)
+{
+  ++Stamp; // cells keep older stamps; only this batch's stamp marks a claimed cell
+  std::vector<SteinerInsertion> set;
+  addSorted(bad.edges, capacity, set);
+  addSorted(bad.facets, capacity, set);
+  addTetsByMultipleChoice(bad.tets, capacity, set);
+  return set;
+}
+
+// ---------------------------------------------------------------- batch insertion
+
+BatchCounts insertBatch(Delaunay& tr, const std::vector<SteinerInsertion>& batch, int& nextId)
+{
+  std::vector<std::pair<Point, int>> order;
+  order.reserve(batch.size());
+  for (size_t i = 0; i < batch.size(); ++i)
+    order.emplace_back(batch[i].point, static_cast<int>(i));
+  using Traits = CGAL::Spatial_sort_traits_adapter_3<Kernel, CGAL::First_of_pair_property_map<std::pair<Point, int>>>;
+  CGAL::spatial_sort(order.begin(), order.end(), Traits());
+
+  BatchCounts counts;
+  CellHandle hint;
+  for (const auto& [point, i] : order)
+  {
+    const size_t before = tr.number_of_vertices();
+    const VertexHandle v = tr.insert(point, hint);
+    hint = v->cell();
+    if (tr.number_of_vertices() == before)
+      continue; // already a vertex: an earlier point of the batch coincided
+    v->info().kind = batch[i].kind;
+    v->info().index = batch[i].index;
+    v->info().id = nextId++;
+    switch (batch[i].kind)
+    {
+    case VertexKind::Crease: ++counts.crease; break;
+    case VertexKind::Surface: ++counts.surface; break;
+    default: ++counts.interior; break;
+    }
+  }
+  return counts;
+}
+
+} // namespace isotet::detail

@@ -1,0 +1,276 @@
+// Algorithm 1 of the paper: initialize (2.3), then alternate refinement batches (2.4)
+// with optimization (2.5, the next issue), then perturb slivers (2.6, likewise).
+#include "BadElements.h"
+#include "IndependentSet.h"
+#include "InitialSamples.h"
+#include "MesherTriangulation.h"
+#include "PscMembership.h"
+#include "RefinementCriteria.h"
+#include "RestrictedDelaunay.h"
+#include "isotet/InputComplex.h"
+#include "isotet/Mesher.h"
+#include "isotet/SurfaceOracle.h"
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <random>
+#include <stdexcept>
+#include <string>
+
+namespace isotet {
+
+namespace detail {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start)
+{
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/// Delaunay triangulation of the initial samples (paper 2.3), vertices tagged.
+void seedTriangulation(Delaunay& tr, const InputComplex& complex, int& nextId)
+{
+  std::vector<InitialSample> samples = farCorners(complex);
+  const auto onComplex = complexSamples(complex);
+  samples.insert(samples.end(), onComplex.begin(), onComplex.end());
+  std::vector<std::pair<Point, VertexInfo>> points;
+  for (const InitialSample& s : samples)
+  {
+    VertexInfo info;
+    info.kind = s.kind;
+    info.index = s.index;
+    info.id = nextId++;
+    points.emplace_back(toPoint(s.point), info);
+  }
+  tr.insert(points.begin(), points.end());
+}
+
+enum class Stop
+{
+  Converged,
+  VertexLimit,
+  RoundLimit,
+  Aborted,
+  Stalled,
+};
+
+/// The refinement side of Algorithm 1: batches of independent Steiner points until no
+/// restricted element is bad, a limit is hit, or the caller aborts.
+class RefinementLoop
+{
+public:
+  RefinementLoop(Delaunay& tr, RestrictedDelaunay& rdt, const PscMembership& membership,
+                 const MeshOptions& options, ProgressMonitor* monitor, MeshStatistics& stats, int& nextId)
+    : Tr(tr)
+    , Rdt(rdt)
+    , Membership(membership)
+    , Options(options)
+    , Monitor(monitor)
+    , Stats(stats)
+    , NextId(nextId)
+    , Random(options.seed)
+    , Builder(rdt, Random)
+  {
+  }
+
+  /// Refines until the criteria hold; progress fractions are mapped into [from, to].
+  Stop refine(const ResolvedCriteria& criteria, const std::string& phase, double from, double to)
+  {
+    size_t mostBad = 0;
+    while (true)
+    {
+      Rdt.update();
+      const BadElements bad = findBadElements(Rdt, criteria, Membership);
+      Stats.remainingBadElements = static_cast<int>(bad.count());
+      if (bad.empty())
+        return Stop::Converged;
+      if (Monitor && Monitor->abortRequested())
+        return Stop::Aborted;
+      const long meshVertices = static_cast<long>(Tr.number_of_vertices()) - 8;
+      if (meshVertices >= Options.maxVertices)
+        return Stop::VertexLimit;
+      if (Stats.rounds >= Options.maxRounds)
+        return Stop::RoundLimit;
+
+      const auto batch = Builder.build(bad, static_cast<size_t>(Options.maxVertices - meshVertices));
+      const BatchCounts inserted = insertBatch(Tr, batch, NextId);
+      if (inserted.total() == 0)
+        return Stop::Stalled;
+      Stats.insertedOnCreases += inserted.crease;
+      Stats.insertedOnSurface += inserted.surface;
+      Stats.insertedInVolume += inserted.interior;
+      ++Stats.rounds;
+      optimize();
+
+      mostBad = std::max(mostBad, bad.count());
+      if (Monitor)
+      {
+        const double done = 1.0 - static_cast<double>(bad.count()) / static_cast<double>(mostBad);
+        Monitor->progress(phase, Stats.rounds, from + (to - from) * std::clamp(done, 0.0, 1.0));
+      }
+    }
+  }
+
+private:
+  /// Algorithm 1's "optimize mesh" between batches. Only Optimizer::None exists so far
+  /// (generateMesh rejects the others); NODT plugs in here and must leave Rdt to update.
+  void optimize() {}
+
+  Delaunay& Tr;
+  RestrictedDelaunay& Rdt;
+  const PscMembership& Membership;
+  const MeshOptions& Options;
+  ProgressMonitor* Monitor;
+  MeshStatistics& Stats;
+  int& NextId;
+  std::mt19937 Random;
+  IndependentSetBuilder Builder;
+};
+
+/// Reports why refinement stopped early, sets the flags; true when meshing goes on.
+bool reportStop(Stop stop, const MeshOptions& options, ProgressMonitor* monitor, MeshStatistics& stats)
+{
+  auto warn = [&](const std::string& m) {
+    if (monitor)
+      monitor->warning(m);
+  };
+  const std::string left = std::to_string(stats.remainingBadElements) +
+                           " restricted elements still violate the criteria; the mesh is valid but coarser than asked";
+  switch (stop)
+  {
+  case Stop::Converged: return true;
+  case Stop::VertexLimit:
+    stats.hitVertexLimit = true;
+    warn("refinement stopped at the vertex limit (" + std::to_string(options.maxVertices) + "): " + left);
+    return false;
+  case Stop::RoundLimit:
+    stats.hitRoundLimit = true;
+    warn("refinement stopped at the round limit (" + std::to_string(options.maxRounds) + "): " + left);
+    return false;
+  case Stop::Aborted:
+    stats.aborted = true;
+    warn("meshing aborted by the caller: " + left);
+    return false;
+  case Stop::Stalled:
+    warn("refinement stalled (no Steiner point of a bad element could be inserted): " + left);
+    return false;
+  }
+  return false;
+}
+
+/// The restricted tets (sub-domain > 0, no far corner) as plain arrays, with their
+/// boundary: facets towards a cell not output or of another sub-domain.
+TetMesh extractMesh(const Delaunay& tr, const SurfaceOracle& oracle)
+{
+  auto isOutput = [&](CellHandle c) {
+    if (tr.is_infinite(c) || c->info().subdomain <= 0)
+      return false;
+    for (int i = 0; i < 4; ++i)
+      if (c->vertex(i)->info().kind == VertexKind::Far)
+        return false;
+    return true;
+  };
+
+  TetMesh mesh;
+  std::map<int, VertexHandle> used; // by id: deterministic numbering
+  for (auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c)
+    if (isOutput(c))
+      for (int i = 0; i < 4; ++i)
+        used.emplace(c->vertex(i)->info().id, c->vertex(i));
+  std::map<int, int> indexOf;
+  for (const auto& [id, v] : used)
+  {
+    indexOf[id] = static_cast<int>(mesh.points.size());
+    mesh.points.push_back(toVec(v->point()));
+    mesh.pointDimension.push_back(static_cast<int>(v->info().kind));
+    mesh.pointFeatureIndex.push_back(v->info().index);
+  }
+  auto index = [&](VertexHandle v) { return indexOf.at(v->info().id); };
+
+  for (auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c)
+  {
+    if (!isOutput(c))
+      continue;
+    std::array<VertexHandle, 4> v{c->vertex(0), c->vertex(1), c->vertex(2), c->vertex(3)};
+    if (CGAL::orientation(v[0]->point(), v[1]->point(), v[2]->point(), v[3]->point()) != CGAL::POSITIVE)
+      std::swap(v[0], v[1]);
+    mesh.tets.push_back({index(v[0]), index(v[1]), index(v[2]), index(v[3])});
+    mesh.tetSubdomain.push_back(c->info().subdomain);
+
+    for (int i = 0; i < 4; ++i)
+    {
+      const CellHandle n = c->neighbor(i);
+      const bool neighbourOutput = isOutput(n);
+      if (neighbourOutput && n->info().subdomain == c->info().subdomain)
+        continue;
+      // An interface between two sub-domains is written once, from the lower id's side.
+      if (neighbourOutput && n->info().subdomain < c->info().subdomain)
+        continue;
+      auto f = facetVertices(c, i);
+      // Outward from c: the opposite vertex on the negative side.
+      if (CGAL::orientation(f[0]->point(), f[1]->point(), f[2]->point(), c->vertex(i)->point()) == CGAL::POSITIVE)
+        std::swap(f[0], f[1]);
+      mesh.boundaryTriangles.push_back({index(f[0]), index(f[1]), index(f[2])});
+      const FacetRecord& r = c->info().facets[i];
+      if (r.restricted)
+        mesh.boundaryPatch.push_back(r.patch);
+      else
+      {
+        const Vec3 centroid = (1.0 / 3.0) * (toVec(f[0]->point()) + toVec(f[1]->point()) + toVec(f[2]->point()));
+        mesh.boundaryPatch.push_back(oracle.closestOnSurface(centroid).feature);
+      }
+    }
+  }
+  return mesh;
+}
+
+} // namespace
+} // namespace detail
+
+TetMesh generateMesh(const InputComplex& complex, const Criteria& criteria, const MeshOptions& options,
+                     ProgressMonitor* monitor)
+{
+  using namespace detail;
+  if (options.optimizer != Optimizer::None)
+    throw std::runtime_error("mesh optimization (NODT / Lloyd) is not implemented yet (refinement only)");
+  if (options.perturbSlivers)
+    throw std::runtime_error("sliver perturbation is not implemented yet (refinement only)");
+  if (complex.triangles().empty())
+    throw std::runtime_error("the input complex has no triangles");
+
+  const auto start = Clock::now();
+  const ResolvedCriteria target = resolveCriteria(criteria, complex);
+  MeshStatistics stats;
+
+  if (monitor)
+    monitor->progress("initialization", 0, 0.0);
+  const SurfaceOracle oracle(complex);
+  const PscMembership membership(complex);
+  Delaunay tr;
+  int nextId = 0;
+  seedTriangulation(tr, complex, nextId);
+  stats.initialVertices = static_cast<int>(tr.number_of_vertices()) - 8;
+  RestrictedDelaunay rdt(tr, oracle);
+  RefinementLoop loop(tr, rdt, membership, options, monitor, stats, nextId);
+
+  // Paper 2.3: a first refinement with every criterion relaxed by a factor two.
+  bool goOn = reportStop(loop.refine(target.relaxed(2.0), "initialization", 0.0, 0.2), options, monitor, stats);
+  stats.relaxedRounds = stats.rounds;
+  stats.secondsInitialization = secondsSince(start);
+
+  const auto refinementStart = Clock::now();
+  if (goOn)
+    reportStop(loop.refine(target, "refinement", 0.2, 1.0), options, monitor, stats);
+  rdt.update();
+  TetMesh mesh = extractMesh(tr, oracle);
+  stats.secondsRefinement = secondsSince(refinementStart);
+  mesh.stats = stats;
+  if (monitor)
+    monitor->progress("refinement", stats.rounds, 1.0);
+  return mesh;
+}
+
+} // namespace isotet

@@ -1,0 +1,184 @@
+#include "RestrictedDelaunay.h"
+
+#include "isotet/SurfaceOracle.h"
+
+#include <algorithm>
+
+namespace isotet::detail {
+
+RestrictedDelaunay::RestrictedDelaunay(Delaunay& tr, const SurfaceOracle& oracle)
+  : Tr(tr)
+  , Oracle(oracle)
+{
+}
+
+void RestrictedDelaunay::computeCell(CellHandle c)
+{
+  CellInfo& info = c->info();
+  info.valid = true;
+  if (Tr.is_infinite(c))
+  {
+    info.subdomain = 0;
+    return;
+  }
+  info.circumcenter = CGAL::circumcenter(c->vertex(0)->point(), c->vertex(1)->point(),
+                                         c->vertex(2)->point(), c->vertex(3)->point());
+  info.subdomain = Oracle.subdomainAt(toVec(info.circumcenter));
+}
+
+void RestrictedDelaunay::computeFacet(CellHandle c, int i)
+{
+  const CellHandle n = c->neighbor(i);
+  const int j = n->index(c);
+  FacetRecord r;
+  r.epoch = Epoch;
+  if (!Tr.is_infinite(Facet(c, i)))
+  {
+    const auto v = facetVertices(c, i);
+    const Point& a = v[0]->point();
+    const Point& b = v[1]->point();
+    const Point& d = v[2]->point();
+    const Vec3 center = toVec(CGAL::circumcenter(a, b, d));
+    std::vector<SurfaceHit> hits;
+    const bool cInfinite = Tr.is_infinite(c), nInfinite = Tr.is_infinite(n);
+    if (!cInfinite && !nInfinite)
+    {
+      hits = Oracle.segmentIntersections(toVec(c->info().circumcenter), toVec(n->info().circumcenter));
+    }
+    else
+    {
+      // On the convex hull the dual is a ray leaving the finite cell through the facet.
+      const CellHandle inside = cInfinite ? n : c;
+      const int opposite = cInfinite ? j : i;
+      Vec3 normal = cross(toVec(b) - toVec(a), toVec(d) - toVec(a));
+      if (dot(normal, toVec(inside->vertex(opposite)->point()) - toVec(a)) > 0)
+        normal = -1.0 * normal;
+      hits = Oracle.rayIntersections(toVec(inside->info().circumcenter), normal);
+    }
+    // Farthest intersection from the facet's circumcenter (= from its plane, as the
+    // dual edge is perpendicular to it): the one realizing the approximation error.
+    const SurfaceHit* best = nullptr;
+    double bestDistance = -1;
+    for (const SurfaceHit& h : hits)
+    {
+      const double dd = distance(h.point, center);
+      if (dd > bestDistance)
+      {
+        bestDistance = dd;
+        best = &h;
+      }
+    }
+    if (best)
+    {
+      r.restricted = true;
+      r.surfacePoint = toPoint(best->point);
+      r.patch = best->patch;
+    }
+    else if (c->info().subdomain != n->info().subdomain)
+    {
+      // The two circumcenters lie on different sides but no crossing was reported
+      // (a numerically grazing dual edge): the facet still separates the sub-domains.
+      const ClosestPoint cp = Oracle.closestOnSurface(center);
+      r.restricted = true;
+      r.surfacePoint = toPoint(cp.point);
+      r.patch = cp.feature;
+    }
+  }
+  c->info().facets[i] = r;
+  n->info().facets[j] = r;
+}
+
+bool RestrictedDelaunay::dualCreaseHit(const Edge& e, EdgeRecord& out) const
+{
+  std::vector<Vec3> polygon;
+  auto circulator = Tr.incident_cells(e);
+  const auto done = circulator;
+  do
+  {
+    if (Tr.is_infinite(circulator))
+      return false;
+    polygon.push_back(toVec(circulator->info().circumcenter));
+  } while (++circulator != done);
+
+  const VertexHandle a = e.first->vertex(e.second), b = e.first->vertex(e.third);
+  const std::vector<CreaseHit> hits = Oracle.polygonCreaseIntersections(polygon);
+  if (hits.empty())
+    return false;
+  const Vec3 midpoint = 0.5 * (toVec(a->point()) + toVec(b->point()));
+  const CreaseHit* best = &hits.front();
+  for (const CreaseHit& h : hits)
+    if (distance(h.point, midpoint) > distance(best->point, midpoint))
+      best = &h;
+  out.a = a;
+  out.b = b;
+  out.creasePoint = toPoint(best->point);
+  out.crease = best->crease;
+  return true;
+}
+
+void RestrictedDelaunay::update()
+{
+  ++Epoch;
+  std::vector<CellHandle> fresh;
+  for (auto c = Tr.all_cells_begin(); c != Tr.all_cells_end(); ++c)
+    if (!c->info().valid)
+      fresh.push_back(c);
+  if (fresh.empty())
+    return;
+  for (CellHandle c : fresh)
+    computeCell(c);
+  for (CellHandle c : fresh)
+    for (int i = 0; i < 4; ++i)
+      if (c->info().facets[i].epoch != Epoch)
+        computeFacet(c, i);
+
+  // A Voronoi face changes only when one of the edge's incident cells is new, so the
+  // new cells' edges are the dirty ones. Restricted edges are only sought between
+  // crease or feature vertices: an edge whose dual face meets a crease but has an
+  // endpoint off the creases means the crease is undersampled there, which the
+  // 1-disk condition at its crease endpoint (or further refinement) repairs.
+  std::map<EdgeKey, Edge> dirty;
+  for (CellHandle c : fresh)
+  {
+    if (Tr.is_infinite(c))
+      continue;
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j)
+        if (isOnCreaseOrFeature(c->vertex(i)) && isOnCreaseOrFeature(c->vertex(j)))
+          dirty.emplace(edgeKey(c->vertex(i), c->vertex(j)), Edge(c, i, j));
+  }
+  for (const auto& [key, edge] : dirty)
+  {
+    EdgeRecord r;
+    if (dualCreaseHit(edge, r))
+      Edges[key] = r;
+    else
+      Edges.erase(key);
+  }
+  for (auto it = Edges.begin(); it != Edges.end();)
+  {
+    CellHandle c;
+    int i, j;
+    if (!dirty.count(it->first) && !Tr.is_edge(it->second.a, it->second.b, c, i, j))
+      it = Edges.erase(it);
+    else
+      ++it;
+  }
+}
+
+std::vector<Facet> RestrictedDelaunay::restrictedFacets() const
+{
+  std::vector<Facet> result;
+  for (auto f = Tr.finite_facets_begin(); f != Tr.finite_facets_end(); ++f)
+    if (f->first->info().facets[f->second].restricted)
+      result.push_back(*f);
+  return result;
+}
+
+const EdgeRecord* RestrictedDelaunay::restrictedEdge(VertexHandle a, VertexHandle b) const
+{
+  auto it = Edges.find(edgeKey(a, b));
+  return it == Edges.end() ? nullptr : &it->second;
+}
+
+} // namespace isotet::detail

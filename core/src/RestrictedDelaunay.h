@@ -1,0 +1,80 @@
+// The restricted Delaunay triangulation (paper 2.4): tets whose dual Voronoi vertex lies
+// in the domain, facets whose dual Voronoi edge meets the surface, edges whose dual
+// Voronoi face meets a crease. Kept up to date incrementally: after a batch only the
+// cells CGAL created (and the facets and crease edges they touch) are recomputed.
+#pragma once
+
+#include "MesherTriangulation.h"
+
+#include <map>
+#include <utility>
+#include <vector>
+
+namespace isotet {
+class SurfaceOracle;
+}
+
+namespace isotet::detail {
+
+/// A restricted edge: the crease point is the intersection of its dual Voronoi face with
+/// a crease farthest from the edge's midpoint.
+struct EdgeRecord
+{
+  VertexHandle a, b;
+  Point creasePoint;
+  int crease = -1;
+};
+
+using EdgeKey = std::pair<int, int>; ///< sorted vertex ids
+
+inline EdgeKey edgeKey(VertexHandle a, VertexHandle b)
+{
+  return std::minmax(a->info().id, b->info().id);
+}
+
+class RestrictedDelaunay
+{
+public:
+  RestrictedDelaunay(Delaunay& tr, const SurfaceOracle& oracle);
+
+  /// Recomputes the state of every cell created since the last call, of the facets of
+  /// those cells and of the crease edges they contain; forgets edges that disappeared.
+  void update();
+
+  Delaunay& triangulation() { return Tr; }
+  const Delaunay& triangulation() const { return Tr; }
+  const SurfaceOracle& oracle() const { return Oracle; }
+
+  /// Sub-domain of the cell's circumcenter; 0 for infinite cells. Requires update().
+  static int subdomain(CellHandle c) { return c->info().subdomain; }
+  static const FacetRecord& facet(CellHandle c, int i) { return c->info().facets[i]; }
+  static bool isRestrictedTet(CellHandle c) { return c->info().subdomain > 0; }
+
+  /// Each restricted facet once, as (cell, index) with the cell of the lower address
+  /// order as CGAL's finite-facet iteration gives it.
+  std::vector<Facet> restrictedFacets() const;
+  const std::map<EdgeKey, EdgeRecord>& restrictedEdges() const { return Edges; }
+  const EdgeRecord* restrictedEdge(VertexHandle a, VertexHandle b) const;
+
+  /// Facet-neighbour test used by the output: a facet lies on the mesh boundary when
+  /// the sub-domains on its two sides differ.
+  bool separatesSubdomains(CellHandle c, int i) const
+  {
+    return subdomain(c) != subdomain(c->neighbor(i));
+  }
+
+  /// Intersection of the edge's dual Voronoi face with the creases farthest from the
+  /// edge's midpoint, for any finite edge; false when the face misses every crease.
+  bool dualCreaseHit(const Edge& e, EdgeRecord& out) const;
+
+private:
+  void computeCell(CellHandle c);
+  void computeFacet(CellHandle c, int i);
+
+  Delaunay& Tr;
+  const SurfaceOracle& Oracle;
+  unsigned Epoch = 0;
+  std::map<EdgeKey, EdgeRecord> Edges;
+};
+
+} // namespace isotet::detail
