@@ -20,6 +20,23 @@ def off(name, verts, faces, raw_header=None):
             f.write(f"{len(face)} " + " ".join(str(i) for i in face) + "\n")
 
 
+def legacy_vtk(name, verts, faces, lines=()):
+    """ASCII legacy VTK polydata: VTK's reader passes NaN and bad indices through, so
+    these reach IsoTet's own validation (CGAL's OFF reader refuses them itself)."""
+    with open(name, "w") as f:
+        f.write(f"# vtk DataFile Version 3.0\n{name}\nASCII\nDATASET POLYDATA\n")
+        f.write(f"POINTS {len(verts)} double\n")
+        for v in verts:
+            f.write(" ".join(str(c) for c in v) + "\n")
+        f.write(f"POLYGONS {len(faces)} {sum(len(t) + 1 for t in faces)}\n")
+        for t in faces:
+            f.write(f"{len(t)} " + " ".join(str(i) for i in t) + "\n")
+        if lines:
+            f.write(f"LINES {len(lines)} {sum(len(l) + 1 for l in lines)}\n")
+            for l in lines:
+                f.write(f"{len(l)} " + " ".join(str(i) for i in l) + "\n")
+
+
 def shifted(verts, d):
     return [(x + d[0], y + d[1], z + d[2]) for x, y, z in verts]
 
@@ -70,15 +87,21 @@ def main():
     nan = list(OCTA_V)
     nan[3] = ("nan", -1, 0)
     off("nan.off", nan, OCTA_F)
-    expected["nan.off"] = "non-finite coordinate"
+    expected["nan.off"] = "cannot read"
+    legacy_vtk("nan.vtk", nan, OCTA_F)
+    expected["nan.vtk"] = "non-finite coordinate"
 
     inf = list(OCTA_V)
     inf[2] = (0, "inf", 0)
     off("inf.off", inf, OCTA_F)
-    expected["inf.off"] = "non-finite coordinate"
+    expected["inf.off"] = "cannot read"
+    legacy_vtk("inf.vtk", inf, OCTA_F)
+    expected["inf.vtk"] = "non-finite coordinate"
 
     off("index_out_of_range.off", OCTA_V, OCTA_F[:7] + [(0, 3, 42)])
-    expected["index_out_of_range.off"] = "index out of range"
+    expected["index_out_of_range.off"] = "cannot read"
+    legacy_vtk("index_out_of_range.vtk", OCTA_V, OCTA_F[:7] + [(0, 3, 42)])
+    expected["index_out_of_range.vtk"] = "index out of range"
 
     off("_full.off", OCTA_V, OCTA_F)
     with open("_full.off") as f:
@@ -100,17 +123,8 @@ def main():
     off("quads.off", cube_v, cube_f)
     expected["quads.off"] = "not a triangle"
 
-    # Legacy VTK polydata: the octahedron with a sharp-edge line between two vertices
-    # that share no triangle (0 and 1 are opposite).
-    with open("sharp_edge_off_surface.vtk", "w") as f:
-        f.write("# vtk DataFile Version 3.0\nsharp edge not on the surface\nASCII\nDATASET POLYDATA\n")
-        f.write(f"POINTS {len(OCTA_V)} double\n")
-        for v in OCTA_V:
-            f.write(" ".join(str(c) for c in v) + "\n")
-        f.write(f"POLYGONS {len(OCTA_F)} {4 * len(OCTA_F)}\n")
-        for t in OCTA_F:
-            f.write("3 " + " ".join(str(i) for i in t) + "\n")
-        f.write("LINES 1 3\n2 0 1\n")
+    # The octahedron with a sharp-edge line between opposite vertices 0 and 1.
+    legacy_vtk("sharp_edge_off_surface.vtk", OCTA_V, OCTA_F, lines=[(0, 1)])
     expected["sharp_edge_off_surface.vtk"] = "sharp edge not on the surface"
 
     import os
