@@ -1,0 +1,71 @@
+# C++ tests of the vtkIsoTetMesher filter (GoogleTest) and of the isotet-mesh program.
+add_executable(TestIsoTetMesher TestIsoTetMesher.cxx)
+target_link_libraries(TestIsoTetMesher PRIVATE
+  IsoTet::Filters
+  VTK::CommonCore
+  VTK::CommonDataModel
+  VTK::FiltersCore
+  VTK::FiltersSources
+  GTest::gtest_main)
+gtest_discover_tests(TestIsoTetMesher TEST_PREFIX "filters." DISCOVERY_TIMEOUT 120
+  PROPERTIES LABELS filters)
+
+# isotet-mesh: success on a shared model, clean failure ("error: ..." + non-zero exit) on
+# bad input. RunCommand.cmake checks exit code and output together.
+set(run_command "${CMAKE_CURRENT_SOURCE_DIR}/RunCommand.cmake")
+function(isotet_cli_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "EXIT;STDOUT;STDERR" "ARGS")
+  add_test(NAME "cli.${name}" COMMAND ${CMAKE_COMMAND}
+    "-DCOMMAND=$<TARGET_FILE:isotet-mesh>;${arg_ARGS}"
+    "-DEXPECT_EXIT=${arg_EXIT}"
+    "-DEXPECT_STDOUT=${arg_STDOUT}"
+    "-DEXPECT_STDERR=${arg_STDERR}"
+    -P "${run_command}")
+  set_tests_properties("cli.${name}" PROPERTIES LABELS cli)
+endfunction()
+
+set(cli_out "${CMAKE_CURRENT_BINARY_DIR}/cli")
+file(MAKE_DIRECTORY "${cli_out}")
+
+isotet_cli_test(analyze_part
+  ARGS "${ISOTET_SHARED_DATA_DIR}/part.off" --analyze-only --features "${cli_out}/part-features.vtp"
+  EXIT 0
+  STDOUT "^surface: points 175, triangles 346, patches [1-9][0-9]*, creases [1-9][0-9]*, corners [0-9]+, darts [0-9]+, tips 0, cusps 0, components 1, cavities 0, subdomains 1$")
+isotet_cli_test(analyze_vtp_written_by_analysis
+  ARGS "${cli_out}/part-features.vtp" --analyze-only
+  EXIT 0
+  STDOUT "^surface: points 175, triangles 346, ")
+set_tests_properties(cli.analyze_vtp_written_by_analysis PROPERTIES DEPENDS cli.analyze_part)
+isotet_cli_test(mesh_part
+  ARGS "${ISOTET_SHARED_DATA_DIR}/part.off" -o "${cli_out}/part.vtu" --quiet --optimizer none --no-perturb
+  EXIT 0
+  STDOUT "mesh: vertices [1-9][0-9]*, tets [1-9][0-9]*, min dihedral [0-9.]+, max dihedral [0-9.]+, tets under 10 deg [0-9]+, under 15 deg [0-9]+, seconds [0-9.]+$")
+# The shared bad-input corpus: every file must fail with its expected message. quads.off
+# is the exception: the filter triangulates polygons (with a warning) instead.
+set(bad_dir "${CMAKE_CURRENT_SOURCE_DIR}/../data/bad")
+file(STRINGS "${bad_dir}/expected.txt" bad_cases REGEX "^[^#]")
+foreach(bad_case IN LISTS bad_cases)
+  string(REGEX MATCH "^([^\t]+)\t(.+)$" _ "${bad_case}")
+  set(bad_file "${CMAKE_MATCH_1}")
+  set(bad_text "${CMAKE_MATCH_2}")
+  if(bad_file STREQUAL "quads.off")
+    continue()
+  endif()
+  isotet_cli_test("bad.${bad_file}"
+    ARGS "${bad_dir}/${bad_file}" --analyze-only
+    EXIT 1 STDERR "error: .*${bad_text}")
+endforeach()
+isotet_cli_test(quads_are_triangulated
+  ARGS "${bad_dir}/quads.off" --analyze-only
+  EXIT 0
+  STDOUT "^surface: points 8, triangles 12, patches 6, creases 12, corners 8, "
+  STDERR "warning: Triangulated 6 non-triangle polygon")
+isotet_cli_test(missing_file
+  ARGS "${cli_out}/does-not-exist.stl" -o "${cli_out}/x.vtu"
+  EXIT 1 STDERR "^error: cannot read .*does-not-exist.stl")
+isotet_cli_test(bad_option
+  ARGS "${ISOTET_SHARED_DATA_DIR}/part.off" --size big -o "${cli_out}/x.vtu"
+  EXIT 1 STDERR "^error: --size expects a number, got 'big'")
+isotet_cli_test(no_output
+  ARGS "${ISOTET_SHARED_DATA_DIR}/part.off"
+  EXIT 1 STDERR "^error: no output file")

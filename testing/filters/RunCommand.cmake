@@ -1,0 +1,20 @@
+# Runs COMMAND and checks its exit code and the regular expressions its stdout and stderr
+# must match. Usage: cmake -DCOMMAND=prog;args -DEXPECT_EXIT=0 [-DEXPECT_STDOUT=re]
+#                          [-DEXPECT_STDERR=re] -P RunCommand.cmake
+execute_process(COMMAND ${COMMAND}
+  RESULT_VARIABLE exit_code
+  OUTPUT_VARIABLE out
+  ERROR_VARIABLE err
+  OUTPUT_STRIP_TRAILING_WHITESPACE
+  ERROR_STRIP_TRAILING_WHITESPACE
+  TIMEOUT 600)
+message("exit: ${exit_code}\nstdout:\n${out}\nstderr:\n${err}")
+if(NOT exit_code STREQUAL "${EXPECT_EXIT}")
+  message(FATAL_ERROR "expected exit code ${EXPECT_EXIT}, got '${exit_code}'")
+endif()
+if(EXPECT_STDOUT AND NOT out MATCHES "${EXPECT_STDOUT}")
+  message(FATAL_ERROR "stdout does not match: ${EXPECT_STDOUT}")
+endif()
+if(EXPECT_STDERR AND NOT err MATCHES "${EXPECT_STDERR}")
+  message(FATAL_ERROR "stderr does not match: ${EXPECT_STDERR}")
+endif()

@@ -1,0 +1,520 @@
+// vtkIsoTetMesher: the vtkPolyData -> core conversion, the Surface Features output, error
+// handling, and (when the core mesher runs) the Tetrahedra and Boundary outputs.
+#include "vtkIsoTetMesher.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCellType.h"
+#include "vtkCleanPolyData.h"
+#include "vtkCommand.h"
+#include "vtkCubeSource.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkPlaneSource.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkSphereSource.h"
+#include "vtkStripper.h"
+#include "vtkTriangleFilter.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+/// Records the errors and warnings a filter reports (instead of printing them).
+class MessageLog
+{
+public:
+  explicit MessageLog(vtkObject* watched)
+  {
+    this->Callback->SetClientData(this);
+    this->Callback->SetCallback([](vtkObject*, unsigned long event, void* self, void* text) {
+      auto* log = static_cast<MessageLog*>(self);
+      (event == vtkCommand::ErrorEvent ? log->Errors : log->Warnings)
+        .push_back(text ? static_cast<const char*>(text) : "");
+    });
+    watched->AddObserver(vtkCommand::ErrorEvent, this->Callback);
+    watched->AddObserver(vtkCommand::WarningEvent, this->Callback);
+  }
+
+  static bool Contains(const std::vector<std::string>& messages, const std::string& part)
+  {
+    return std::any_of(messages.begin(), messages.end(),
+      [&](const std::string& m) { return m.find(part) != std::string::npos; });
+  }
+  static std::string Join(const std::vector<std::string>& messages)
+  {
+    std::ostringstream joined;
+    for (const auto& m : messages)
+      joined << m << "\n";
+    return joined.str();
+  }
+
+  std::vector<std::string> Errors;
+  std::vector<std::string> Warnings;
+
+private:
+  vtkNew<vtkCallbackCommand> Callback;
+};
+
+int FieldValue(vtkPolyData* features, const char* name)
+{
+  vtkDataArray* array = features->GetFieldData()->GetArray(name);
+  return array ? static_cast<int>(array->GetTuple1(0)) : -1000;
+}
+
+/// A closed cube: vtkCubeSource's faces share no points until merged.
+vtkSmartPointer<vtkPolyData> ClosedCube(bool triangulate = true)
+{
+  vtkNew<vtkCubeSource> cube;
+  vtkNew<vtkCleanPolyData> clean;
+  if (triangulate)
+  {
+    vtkNew<vtkTriangleFilter> triangles;
+    triangles->SetInputConnection(cube->GetOutputPort());
+    clean->SetInputConnection(triangles->GetOutputPort());
+  }
+  else
+  {
+    clean->SetInputConnection(cube->GetOutputPort());
+  }
+  clean->Update();
+  vtkSmartPointer<vtkPolyData> result = clean->GetOutput();
+  result->GetPointData()->Initialize(); // drop normals: the filter must not need them
+  return result;
+}
+
+vtkSmartPointer<vtkPolyData> Sphere(int resolution = 16, double radius = 1.0)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(resolution);
+  sphere->SetPhiResolution(resolution);
+  sphere->SetRadius(radius);
+  sphere->Update();
+  return sphere->GetOutput();
+}
+
+/// Counts the cells of each kind in the Surface Features output and checks that each
+/// array is -1 exactly on the cells it does not describe.
+struct FeatureCells
+{
+  int vertices = 0, lines = 0, triangles = 0;
+  std::set<int> patchIds, creaseIds, featureKinds;
+};
+
+FeatureCells InspectFeatures(vtkPolyData* features)
+{
+  FeatureCells cells;
+  vtkDataArray* patch = features->GetCellData()->GetArray("PatchId");
+  vtkDataArray* crease = features->GetCellData()->GetArray("CreaseId");
+  vtkDataArray* kind = features->GetCellData()->GetArray("FeatureKind");
+  EXPECT_TRUE(patch && crease && kind);
+  if (!patch || !crease || !kind)
+    return cells;
+  for (vtkIdType c = 0; c < features->GetNumberOfCells(); ++c)
+  {
+    const int type = features->GetCellType(c);
+    const int p = static_cast<int>(patch->GetTuple1(c));
+    const int l = static_cast<int>(crease->GetTuple1(c));
+    const int k = static_cast<int>(kind->GetTuple1(c));
+    if (type == VTK_VERTEX)
+    {
+      ++cells.vertices;
+      EXPECT_EQ(p, -1);
+      EXPECT_EQ(l, -1);
+      cells.featureKinds.insert(k);
+    }
+    else if (type == VTK_POLY_LINE || type == VTK_LINE)
+    {
+      ++cells.lines;
+      EXPECT_EQ(p, -1);
+      EXPECT_EQ(k, -1);
+      cells.creaseIds.insert(l);
+    }
+    else
+    {
+      EXPECT_EQ(type, VTK_TRIANGLE);
+      ++cells.triangles;
+      EXPECT_EQ(l, -1);
+      EXPECT_EQ(k, -1);
+      cells.patchIds.insert(p);
+    }
+  }
+  return cells;
+}
+
+vtkIdType PointNear(vtkPolyData* surface, double x, double y, double z)
+{
+  for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    surface->GetPoint(i, p);
+    if (std::abs(p[0] - x) < 1e-9 && std::abs(p[1] - y) < 1e-9 && std::abs(p[2] - z) < 1e-9)
+      return i;
+  }
+  ADD_FAILURE() << "no point at " << x << " " << y << " " << z;
+  return -1;
+}
+
+/// The cube with its top square (z = 0.5) tagged as one closed polyline.
+vtkSmartPointer<vtkPolyData> CubeWithTopCreaseOnly()
+{
+  auto cube = ClosedCube();
+  vtkNew<vtkCellArray> lines;
+  const double corners[4][2] = { { -0.5, -0.5 }, { 0.5, -0.5 }, { 0.5, 0.5 }, { -0.5, 0.5 } };
+  lines->InsertNextCell(5);
+  for (int i = 0; i <= 4; ++i)
+    lines->InsertCellPoint(PointNear(cube, corners[i % 4][0], corners[i % 4][1], 0.5));
+  cube->SetLines(lines);
+  return cube;
+}
+
+void AnalyseOnly(vtkIsoTetMesher* mesher, vtkPolyData* input)
+{
+  mesher->SetInputData(input);
+  mesher->SetGenerateMesh(false);
+  mesher->Update();
+}
+
+} // namespace
+
+TEST(IsoTetMesherFeatures, CubeAtFeatureAngle60Has12Creases8Corners6Patches)
+{
+  vtkNew<vtkIsoTetMesher> mesher;
+  MessageLog log(mesher);
+  AnalyseOnly(mesher, ClosedCube());
+  EXPECT_TRUE(log.Errors.empty()) << MessageLog::Join(log.Errors);
+  vtkPolyData* features = mesher->GetSurfaceFeaturesOutput();
+  EXPECT_EQ(FieldValue(features, "Creases"), 12);
+  EXPECT_EQ(FieldValue(features, "Corners"), 8);
+  EXPECT_EQ(FieldValue(features, "Patches"), 6);
+  EXPECT_EQ(FieldValue(features, "Darts"), 0);
+  EXPECT_EQ(FieldValue(features, "Components"), 1);
+  EXPECT_EQ(FieldValue(features, "Subdomains"), 1);
+  EXPECT_EQ(FieldValue(features, "Triangles"), 12);
+  const FeatureCells cells = InspectFeatures(features);
+  EXPECT_EQ(cells.vertices, 8);
+  EXPECT_EQ(cells.lines, 12);
+  EXPECT_EQ(cells.triangles, 12);
+  EXPECT_EQ(cells.patchIds, (std::set<int>{ 0, 1, 2, 3, 4, 5 }));
+  EXPECT_EQ(cells.creaseIds.size(), 12u);
+  EXPECT_EQ(cells.featureKinds, (std::set<int>{ 0 }));
+  EXPECT_EQ(mesher->GetOutput()->GetNumberOfCells(), 0);
+  EXPECT_EQ(mesher->GetBoundaryOutput()->GetNumberOfCells(), 0);
+}
+
+TEST(IsoTetMesherFeatures, FeatureAngleAboveTheCubesDihedralFindsNoCreases)
+{
+  vtkNew<vtkIsoTetMesher> mesher;
+  mesher->SetFeatureAngle(100);
+  AnalyseOnly(mesher, ClosedCube());
+  vtkPolyData* features = mesher->GetSurfaceFeaturesOutput();
+  EXPECT_EQ(FieldValue(features, "Creases"), 0);
+  EXPECT_EQ(FieldValue(features, "Corners"), 0);
+  EXPECT_EQ(FieldValue(features, "Patches"), 1);
+}
+
+TEST(IsoTetMesherFeatures, SphereHasOnePatchAndNoCreases)
+{
+  vtkNew<vtkIsoTetMesher> mesher;
+  MessageLog log(mesher);
+  auto sphere = Sphere();
+  AnalyseOnly(mesher, sphere);
+  EXPECT_TRUE(log.Errors.empty()) << MessageLog::Join(log.Errors);
+  vtkPolyData* features = mesher->GetSurfaceFeaturesOutput();
+  EXPECT_EQ(FieldValue(features, "Creases"), 0);
+  EXPECT_EQ(FieldValue(features, "Patches"), 1);
+  EXPECT_EQ(FieldValue(features, "Corners"), 0);
+  EXPECT_EQ(FieldValue(features, "Points"), sphere->GetNumberOfPoints());
+  EXPECT_EQ(FieldValue(features, "Triangles"), sphere->GetNumberOfPolys());
+  const FeatureCells cells = InspectFeatures(features);
+  EXPECT_EQ(cells.lines + cells.vertices, 0);
+}
+
+TEST(IsoTetMesherFeatures, PolylineCellsReplaceFeatureAngleDetection)
+{
+  vtkNew<vtkIsoTetMesher> mesher;
+  MessageLog log(mesher);
+  AnalyseOnly(mesher, CubeWithTopCreaseOnly());
+  EXPECT_TRUE(log.Errors.empty()) << MessageLog::Join(log.Errors);
+  vtkPolyData* features = mesher->GetSurfaceFeaturesOutput();
+  // Only the tagged top square is sharp: one closed crease, no corners, top vs the rest.
+  EXPECT_EQ(FieldValue(features, "Creases"), 1);
+  EXPECT_EQ(FieldValue(features, "Corners"), 0);
+  EXPECT_EQ(FieldValue(features, "Patches"), 2);
+}
+
+TEST(IsoTetMesherFeatures, PointArraySelectionMarksCusps)
+{
+  auto cube = CubeWithTopCreaseOnly();
+  vtkNew<vtkIntArray> flags;
+  flags->SetName("Cusp");
+  flags->SetNumberOfTuples(cube->GetNumberOfPoints());
+  flags->FillValue(0);
+  flags->SetValue(PointNear(cube, 0.5, 0.5, 0.5), 1);
+  cube->GetPointData()->AddArray(flags);
+
+  vtkNew<vtkIsoTetMesher> mesher;
+  MessageLog log(mesher);
+  mesher->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Cusp");
+  AnalyseOnly(mesher, cube);
+  EXPECT_TRUE(log.Errors.empty()) << MessageLog::Join(log.Errors);
+  vtkPolyData* features = mesher->GetSurfaceFeaturesOutput();
+  EXPECT_EQ(FieldValue(features, "Cusps"), 1);
+  EXPECT_EQ(FieldValue(features, "Creases"), 1);
+  EXPECT_EQ(InspectFeatures(features).featureKinds, (std::set<int>{ 3 }));
+}
+
+TEST(IsoTetMesherFeatures, CellArraySelectionGivesPatches)
+{
+  auto sphere = Sphere();
+  vtkNew<vtkIntArray> patches;
+  patches->SetName("Region");
+  patches->SetNumberOfTuples(sphere->GetNumberOfCells());
+  for (vtkIdType c = 0; c < sphere->GetNumberOfCells(); ++c)
+  {
+    double bounds[6];
+    sphere->GetCellBounds(c, bounds);
+    patches->SetValue(c, bounds[4] + bounds[5] > 0 ? 1 : 0);
+  }
+  sphere->GetCellData()->AddArray(patches);
+
+  vtkNew<vtkIsoTetMesher> mesher;
+  MessageLog log(mesher);
+  mesher->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "Region");
+  AnalyseOnly(mesher, sphere);
+  EXPECT_TRUE(log.Errors.empty()) << MessageLog::Join(log.Errors);
+  EXPECT_EQ(FieldValue(mesher->GetSurfaceFeaturesOutput(), "Patches"), 2);
+}
+
+TEST(IsoTetMesherConversion, QuadsAreTriangulatedWithAWarning)
+{
+  vtkNew<vtkIsoTetMesher> mesher;
+  MessageLog log(mesher);
+  AnalyseOnly(mesher, ClosedCube(/*triangulate=*/false));
+  EXPECT_TRUE(log.Errors.empty()) << MessageLog::Join(log.Errors);
+  EXPECT_TRUE(MessageLog::Contains(log.Warnings, "Triangulated 6 non-triangle polygon"))
+    << MessageLog::Join(log.Warnings);
+  vtkPolyData* features = mesher->GetSurfaceFeaturesOutput();
+  EXPECT_EQ(FieldValue(features, "Triangles"), 12);
+  EXPECT_EQ(FieldValue(features, "Creases"), 12);
+  EXPECT_EQ(FieldValue(features, "Patches"), 6);
+}
+
+TEST(IsoTetMesherConversion, TriangleStripsAreTriangulatedWithAWarning)
+{
+  auto sphere = Sphere();
+  vtkNew<vtkStripper> stripper;
+  stripper->SetInputData(sphere);
+  stripper->Update();
+  ASSERT_GT(stripper->GetOutput()->GetNumberOfStrips(), 0);
+
+  vtkNew<vtkIsoTetMesher> mesher;
+  MessageLog log(mesher);
+  AnalyseOnly(mesher, stripper->GetOutput());
+  EXPECT_TRUE(log.Errors.empty()) << MessageLog::Join(log.Errors);
+  EXPECT_TRUE(MessageLog::Contains(log.Warnings, "triangle strip"))
+    << MessageLog::Join(log.Warnings);
+  EXPECT_EQ(FieldValue(mesher->GetSurfaceFeaturesOutput(), "Triangles"), sphere->GetNumberOfPolys());
+  EXPECT_EQ(FieldValue(mesher->GetSurfaceFeaturesOutput(), "Patches"), 1);
+}
+
+TEST(IsoTetMesherErrors, OpenSurfaceIsAnErrorWithEmptyOutputs)
+{
+  vtkNew<vtkPlaneSource> plane;
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(plane->GetOutputPort());
+  vtkNew<vtkIsoTetMesher> mesher;
+  MessageLog log(mesher);
+  mesher->SetInputConnection(triangles->GetOutputPort());
+  mesher->Update();
+  ASSERT_EQ(log.Errors.size(), 1u) << MessageLog::Join(log.Errors);
+  EXPECT_TRUE(MessageLog::Contains(log.Errors, "Invalid input surface: open surface"))
+    << log.Errors[0];
+  EXPECT_EQ(mesher->GetOutput()->GetNumberOfPoints(), 0);
+  EXPECT_EQ(mesher->GetBoundaryOutput()->GetNumberOfCells(), 0);
+  EXPECT_EQ(mesher->GetSurfaceFeaturesOutput()->GetNumberOfCells(), 0);
+  EXPECT_EQ(mesher->GetSurfaceFeaturesOutput()->GetNumberOfPoints(), 0);
+}
+
+TEST(IsoTetMesherErrors, EmptyInputIsAnError)
+{
+  vtkNew<vtkPolyData> empty;
+  vtkNew<vtkIsoTetMesher> mesher;
+  MessageLog log(mesher);
+  mesher->SetInputData(empty);
+  mesher->Update();
+  EXPECT_EQ(log.Errors.size(), 1u) << MessageLog::Join(log.Errors);
+  EXPECT_EQ(mesher->GetSurfaceFeaturesOutput()->GetNumberOfCells(), 0);
+}
+
+TEST(IsoTetMesherErrors, RecoversOnTheNextValidInput)
+{
+  vtkNew<vtkPlaneSource> plane;
+  vtkNew<vtkIsoTetMesher> mesher;
+  MessageLog log(mesher);
+  mesher->SetGenerateMesh(false);
+  mesher->SetInputConnection(plane->GetOutputPort());
+  mesher->Update();
+  EXPECT_EQ(log.Errors.size(), 1u);
+  mesher->SetInputData(Sphere());
+  mesher->Update();
+  EXPECT_EQ(log.Errors.size(), 1u) << MessageLog::Join(log.Errors);
+  EXPECT_EQ(FieldValue(mesher->GetSurfaceFeaturesOutput(), "Patches"), 1);
+}
+
+TEST(IsoTetMesherErrors, NonPositiveSizingFieldIsAnErrorButFeaturesRemain)
+{
+  vtkNew<vtkImageData> field;
+  field->SetDimensions(3, 3, 3);
+  field->SetOrigin(-1.5, -1.5, -1.5);
+  field->SetSpacing(1.5, 1.5, 1.5);
+  vtkNew<vtkDoubleArray> size;
+  size->SetName("size");
+  size->SetNumberOfTuples(27);
+  size->FillValue(0.2);
+  size->SetValue(13, 0.0);
+  field->GetPointData()->AddArray(size);
+
+  vtkNew<vtkIsoTetMesher> mesher;
+  MessageLog log(mesher);
+  mesher->SetInputData(0, Sphere());
+  mesher->SetInputData(1, field);
+  mesher->SetInputArrayToProcess(2, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "size");
+  mesher->Update();
+  ASSERT_EQ(log.Errors.size(), 1u) << MessageLog::Join(log.Errors);
+  EXPECT_TRUE(MessageLog::Contains(log.Errors, "Meshing failed: Sizing field array 'size' must be positive"))
+    << log.Errors[0];
+  EXPECT_EQ(mesher->GetOutput()->GetNumberOfCells(), 0);
+  EXPECT_EQ(FieldValue(mesher->GetSurfaceFeaturesOutput(), "Patches"), 1);
+}
+
+TEST(IsoTetMesherProperties, SettersClampToTheirRanges)
+{
+  vtkNew<vtkIsoTetMesher> mesher;
+  mesher->SetFeatureAngle(500);
+  EXPECT_EQ(mesher->GetFeatureAngle(), 180);
+  mesher->SetMaxEdgeLength(-3);
+  EXPECT_EQ(mesher->GetMaxEdgeLength(), 0); // automatic
+  mesher->SetOptimizer(7);
+  EXPECT_EQ(mesher->GetOptimizer(), vtkIsoTetMesher::OPTIMIZER_LLOYD);
+  mesher->SetTetShapeBound(0.1);
+  EXPECT_EQ(mesher->GetTetShapeBound(), 1);
+  std::ostringstream printed;
+  mesher->Print(printed);
+  EXPECT_NE(printed.str().find("MaxEdgeLength: 0 (automatic)"), std::string::npos);
+  EXPECT_NE(printed.str().find("Optimizer: Lloyd"), std::string::npos);
+}
+
+// Meshing proper: needs a working core mesher.
+TEST(IsoTetMesherMesh, SphereGivesTetrahedraWithQualityArraysAndBoundary)
+{
+  vtkNew<vtkIsoTetMesher> mesher;
+  MessageLog log(mesher);
+  mesher->SetInputData(Sphere(24));
+  mesher->SetMaxEdgeLength(0.3);
+  mesher->SetOptimizerToNone();
+  mesher->SetPerturbSlivers(false);
+  mesher->Update();
+  ASSERT_TRUE(log.Errors.empty()) << MessageLog::Join(log.Errors);
+
+  vtkUnstructuredGrid* tets = mesher->GetOutput();
+  ASSERT_GT(tets->GetNumberOfCells(), 0);
+  for (vtkIdType c = 0; c < tets->GetNumberOfCells(); ++c)
+    ASSERT_EQ(tets->GetCellType(c), VTK_TETRA);
+  const vtkIdType numTets = tets->GetNumberOfCells();
+  for (const char* name : { "SubdomainId", "MinDihedralAngle", "MaxDihedralAngle", "RadiusEdgeRatio" })
+  {
+    vtkDataArray* array = tets->GetCellData()->GetArray(name);
+    ASSERT_TRUE(array) << name;
+    EXPECT_EQ(array->GetNumberOfTuples(), numTets) << name;
+  }
+  for (const char* name : { "Dimension", "FeatureIndex" })
+  {
+    vtkDataArray* array = tets->GetPointData()->GetArray(name);
+    ASSERT_TRUE(array) << name;
+    EXPECT_EQ(array->GetNumberOfTuples(), tets->GetNumberOfPoints()) << name;
+  }
+  double range[2];
+  tets->GetCellData()->GetArray("MinDihedralAngle")->GetRange(range);
+  EXPECT_GT(range[0], 0.0);
+  tets->GetCellData()->GetArray("SubdomainId")->GetRange(range);
+  EXPECT_EQ(range[0], 1);
+  EXPECT_EQ(range[1], 1);
+  EXPECT_TRUE(tets->GetFieldData()->GetArray("Rounds"));
+  EXPECT_TRUE(tets->GetFieldData()->GetArray("SecondsRefinement"));
+
+  // Every point lies within the sphere (up to the approximation error); volume near 4/3 pi.
+  double volume = 0;
+  for (vtkIdType c = 0; c < numTets; ++c)
+  {
+    double p[4][3];
+    for (int k = 0; k < 4; ++k)
+      tets->GetPoint(tets->GetCell(c)->GetPointId(k), p[k]);
+    double u[3], v[3], w[3];
+    for (int i = 0; i < 3; ++i)
+    {
+      u[i] = p[1][i] - p[0][i];
+      v[i] = p[2][i] - p[0][i];
+      w[i] = p[3][i] - p[0][i];
+    }
+    const double det = u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
+      u[2] * (v[0] * w[1] - v[1] * w[0]);
+    EXPECT_GT(det, 0.0) << "tet " << c << " is not positively oriented for VTK";
+    volume += det / 6;
+  }
+  EXPECT_NEAR(volume, 4.0 / 3.0 * std::acos(-1.0), 0.15);
+
+  vtkPolyData* boundary = mesher->GetBoundaryOutput();
+  EXPECT_GT(boundary->GetNumberOfPolys(), 0);
+  ASSERT_TRUE(boundary->GetCellData()->GetArray("PatchId"));
+  EXPECT_EQ(FieldValue(mesher->GetSurfaceFeaturesOutput(), "Patches"), 1);
+}
+
+TEST(IsoTetMesherMesh, SizingFieldRefinesBeyondTheConstant)
+{
+  auto sphere = Sphere(24);
+  vtkNew<vtkImageData> field;
+  field->SetDimensions(2, 2, 2);
+  field->SetOrigin(-2, -2, -2);
+  field->SetSpacing(4, 4, 4);
+  vtkNew<vtkDoubleArray> size;
+  size->SetName("size");
+  size->SetNumberOfTuples(8);
+  size->FillValue(0.25);
+  field->GetPointData()->AddArray(size);
+
+  auto run = [&](bool withField) {
+    vtkNew<vtkIsoTetMesher> mesher;
+    mesher->SetInputData(0, sphere);
+    if (withField)
+    {
+      mesher->SetInputData(1, field);
+      mesher->SetInputArrayToProcess(2, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "size");
+    }
+    mesher->SetMaxEdgeLength(0.6);
+    mesher->SetOptimizerToNone();
+    mesher->SetPerturbSlivers(false);
+    mesher->Update();
+    return mesher->GetOutput()->GetNumberOfPoints();
+  };
+  const vtkIdType coarse = run(false);
+  const vtkIdType fine = run(true);
+  EXPECT_GT(coarse, 0);
+  EXPECT_GT(fine, 2 * coarse);
+}

@@ -1,0 +1,25 @@
+# pvpython tests of the IsoTet plugin. Python exceptions give a non-zero exit; VTK/ParaView
+# error messages fail the test too.
+find_program(ISOTET_PVPYTHON NAMES pvpython pvpython3.11 HINTS "${ParaView_PREFIX_PATH}/bin"
+  DOC "pvpython used by the plugin tests")
+if(NOT ISOTET_PVPYTHON)
+  message(WARNING "pvpython not found: the pvpython tests are not added")
+  return()
+endif()
+
+set(fail_on_errors "ERROR:|ERR\\||Traceback")
+
+add_test(NAME python.plugin
+  COMMAND "${ISOTET_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestIsoTetPlugin.py" "${ISOTET_PLUGIN_FILE}")
+set_tests_properties(python.plugin PROPERTIES
+  LABELS python
+  FAIL_REGULAR_EXPRESSION "${fail_on_errors}")
+
+# Reads back what isotet-mesh wrote in the cli.mesh_part test.
+add_test(NAME python.read_cli_mesh
+  COMMAND "${ISOTET_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestReadMeshFile.py"
+    "${CMAKE_BINARY_DIR}/testing/filters/cli/part.vtu")
+set_tests_properties(python.read_cli_mesh PROPERTIES
+  LABELS python
+  DEPENDS cli.mesh_part
+  FAIL_REGULAR_EXPRESSION "${fail_on_errors}")

@@ -1,0 +1,62 @@
+"""pvpython test of the IsoTet plugin: loads the built plugin, analyses a sphere (Surface
+Features), meshes it (Tetrahedra, Boundary) and checks what ParaView receives.
+
+usage: pvpython TestIsoTetPlugin.py PATH/TO/IsoTet.so
+"""
+import sys
+
+from paraview.simple import *  # noqa: F401,F403 (pvpython idiom)
+from paraview import servermanager
+from vtkmodules.vtkCommonDataModel import VTK_TETRA
+
+
+def check(condition, message):
+    if not condition:
+        raise AssertionError(message)
+
+
+def field_value(data, name):
+    array = data.GetFieldData().GetArray(name)
+    check(array is not None, "field data lacks %s" % name)
+    return int(array.GetTuple1(0))
+
+
+plugin_path = sys.argv[1]
+LoadPlugin(plugin_path, remote=False, ns=globals())
+check("IsotropicTetMesher" in globals(), "LoadPlugin did not define IsotropicTetMesher")
+
+sphere = Sphere(Radius=1.0, ThetaResolution=24, PhiResolution=24)
+mesher = IsotropicTetMesher(Input=sphere)
+names = [mesher.SMProxy.GetOutputPortName(i) for i in range(3)]
+check(names == ["Tetrahedra", "Boundary", "Surface Features"], "output ports: %s" % names)
+
+# Analysis only.
+mesher.GenerateMesh = 0
+mesher.UpdatePipeline()
+features = servermanager.Fetch(mesher, idx=2)
+check(field_value(features, "Patches") == 1, "sphere should have 1 patch")
+check(field_value(features, "Creases") == 0, "sphere should have no creases")
+check(features.GetNumberOfPolys() == sphere.GetDataInformation().GetNumberOfCells(),
+      "Surface Features should hold every input triangle")
+check(servermanager.Fetch(mesher, idx=0).GetNumberOfCells() == 0,
+      "GenerateMesh off must give no tetrahedra")
+
+# Meshing.
+mesher.GenerateMesh = 1
+mesher.MaxEdgeLength = 0.3
+mesher.Optimizer = "None"
+mesher.PerturbSlivers = 0
+mesher.UpdatePipeline()
+tets = servermanager.Fetch(mesher, idx=0)
+check(tets.GetNumberOfCells() > 0, "no tetrahedra")
+check(all(tets.GetCellType(i) == VTK_TETRA for i in range(tets.GetNumberOfCells())),
+      "non-tetrahedral cells in the Tetrahedra output")
+for name in ("SubdomainId", "MinDihedralAngle", "MaxDihedralAngle", "RadiusEdgeRatio"):
+    check(tets.GetCellData().GetArray(name) is not None, "Tetrahedra lacks cell array %s" % name)
+for name in ("Dimension", "FeatureIndex"):
+    check(tets.GetPointData().GetArray(name) is not None, "Tetrahedra lacks point array %s" % name)
+boundary = servermanager.Fetch(mesher, idx=1)
+check(boundary.GetNumberOfPolys() > 0, "empty Boundary output")
+check(boundary.GetCellData().GetArray("PatchId") is not None, "Boundary lacks PatchId")
+print("IsoTet plugin: %d tets, %d boundary triangles" % (tets.GetNumberOfCells(),
+                                                         boundary.GetNumberOfPolys()))
