@@ -333,7 +333,14 @@ vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path, MessageCollect
   }
   messages.Watch(reader);
   reader->Update();
-  messages.ThrowIfError();
+  try
+  {
+    messages.ThrowIfError();
+  }
+  catch (const std::runtime_error& error)
+  {
+    throw std::runtime_error("cannot read " + path + ": " + error.what());
+  }
   auto* surface = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
   if (!surface || surface->GetNumberOfPoints() == 0)
     throw std::runtime_error("cannot read " + path + ": no surface in the file");
@@ -431,9 +438,11 @@ int Run(int argc, char* argv[])
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   messages.PrintWarnings(args.quiet);
+  // The analysis stands even when meshing failed: print it before the error.
+  if (mesher->GetSurfaceFeaturesOutput()->GetNumberOfPoints() > 0)
+    PrintAnalysis(mesher->GetSurfaceFeaturesOutput());
   messages.ThrowIfError();
 
-  PrintAnalysis(mesher->GetSurfaceFeaturesOutput());
   if (!args.features.empty())
     WriteBinary<vtkXMLPolyDataWriter>(mesher->GetSurfaceFeaturesOutput(), args.features, messages);
   if (args.analyzeOnly)
