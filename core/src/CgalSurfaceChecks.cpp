@@ -103,20 +103,34 @@ std::string lowercaseExtension(const std::string& path)
 /// CGAL's OFF reader allocates what the header announces before reading: refuse counts
 /// that the file cannot hold (each vertex and face takes several bytes), so a corrupt
 /// header gives an error instead of an out-of-memory abort.
-void checkOffHeaderFitsSize(const std::string& bytes, const std::string& name)
+void checkOffHeaderFitsSize(const std::string& bytes)
 {
   std::istringstream probe(bytes);
   CGAL::File_scanner_OFF scanner(probe, false);
   if (probe.fail())
-    throw std::runtime_error("cannot read '" + name + "': not an OFF file (bad header)");
+    throw std::runtime_error("not an OFF file (bad header)");
   const double needed = 6.0 * static_cast<double>(scanner.size_of_vertices()) +
                         4.0 * static_cast<double>(scanner.size_of_facets());
   if (needed > static_cast<double>(bytes.size()))
-    throw std::runtime_error("cannot read '" + name + "': its header announces " +
+    throw std::runtime_error("its header announces " +
                              std::to_string(scanner.size_of_vertices()) + " vertices and " +
                              std::to_string(scanner.size_of_facets()) + " faces, more than the file holds");
 }
 } // namespace
+
+/// A polygon for CGAL's readers that refuses absurd sizes: OFF's reader resizes each face
+/// to the count it reads before reading the indices, so "4000000000 0 1 2" would
+/// otherwise allocate terabytes.
+struct BoundedPolygon : std::vector<std::size_t>
+{
+  static constexpr std::size_t kMaxVertices = 1u << 20;
+  void resize(std::size_t n)
+  {
+    if (n > kMaxVertices)
+      throw std::runtime_error("a face has " + std::to_string(n) + " vertices");
+    std::vector<std::size_t>::resize(n);
+  }
+};
 
 SurfaceInput readSurface(std::istream& in, const std::string& format, const std::string& name)
 {
@@ -124,7 +138,7 @@ SurfaceInput readSurface(std::istream& in, const std::string& format, const std:
   if (bytes.empty())
     throw std::runtime_error("'" + name + "' is empty");
   std::vector<detail::CgalKernel::Point_3> pts;
-  std::vector<std::vector<std::size_t>> polys;
+  std::vector<BoundedPolygon> polys;
   bool ok = false;
   try
   {
@@ -132,7 +146,7 @@ SurfaceInput readSurface(std::istream& in, const std::string& format, const std:
     const auto np = CGAL::parameters::verbose(false);
     if (format == "off")
     {
-      checkOffHeaderFitsSize(bytes, name);
+      checkOffHeaderFitsSize(bytes);
       ok = CGAL::IO::read_OFF(is, pts, polys, np);
     }
     else if (format == "obj")
@@ -142,12 +156,7 @@ SurfaceInput readSurface(std::istream& in, const std::string& format, const std:
     else if (format == "stl")
       ok = CGAL::IO::read_STL(is, pts, polys, np);
     else
-      throw std::runtime_error("cannot read '" + name + "': unknown format '" + format +
-                               "' (OFF, OBJ, PLY and STL are read)");
-  }
-  catch (const std::runtime_error&)
-  {
-    throw;
+      throw std::runtime_error("unknown format '" + format + "' (OFF, OBJ, PLY and STL are read)");
   }
   catch (const std::exception& e)
   {

@@ -221,7 +221,8 @@ std::vector<CreaseHit> SurfaceOracle::polygonCreaseIntersections(const std::vect
     for (const auto& r : results)
     {
       const Vec3 p = fromCgal(representativePoint(r.first));
-      const auto [crease, segment] = T->creaseSegmentOwner[T->creaseSegments.idOf(r.second)];
+      const auto owner = T->creaseSegmentOwner[T->creaseSegments.idOf(r.second)];
+      const int crease = owner[0], segment = owner[1];
       const bool duplicate = std::any_of(hits.begin(), hits.end(), [&](const CreaseHit& h) {
         return h.crease == crease && distance(h.point, p) <= T->tolerance;
       });

@@ -75,3 +75,18 @@ TEST(BadCorpus, HeaderAnnouncingMoreThanTheFileHoldsIsRefused)
     EXPECT_NE(std::string(e.what()).find("more than the file holds"), std::string::npos) << e.what();
   }
 }
+
+TEST(BadCorpus, FaceAnnouncingBillionsOfVerticesIsRefused)
+{
+  // Found by the fuzzer: CGAL's OFF reader sized the face before reading it.
+  std::istringstream in("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4000000000 0 1 2\n");
+  try
+  {
+    readSurface(in, "off", "face.off");
+    FAIL() << "expected an error";
+  }
+  catch (const std::runtime_error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("a face has 4000000000 vertices"), std::string::npos) << e.what();
+  }
+}
