@@ -99,6 +99,7 @@ void AddSurfaceCounts(const isotet::InputComplex& complex, vtkFieldData* fields)
 void AddRunStatistics(const isotet::MeshStatistics& stats, vtkFieldData* fields)
 {
   AddFieldValue(fields, "Rounds", stats.rounds);
+  AddFieldValue(fields, "RelaxedRounds", stats.relaxedRounds);
   AddFieldValue(fields, "InitialVertices", stats.initialVertices);
   AddFieldValue(fields, "InsertedOnCreases", stats.insertedOnCreases);
   AddFieldValue(fields, "InsertedOnSurface", stats.insertedOnSurface);
@@ -110,6 +111,7 @@ void AddRunStatistics(const isotet::MeshStatistics& stats, vtkFieldData* fields)
   AddFieldValue(fields, "HitVertexLimit", stats.hitVertexLimit ? 1 : 0);
   AddFieldValue(fields, "HitRoundLimit", stats.hitRoundLimit ? 1 : 0);
   AddFieldValue(fields, "Aborted", stats.aborted ? 1 : 0);
+  AddFieldValue(fields, "RemainingBadElements", stats.remainingBadElements);
 }
 
 /// Fixed-size cells as one connectivity array, without per-cell insertion.

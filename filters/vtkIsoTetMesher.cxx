@@ -17,6 +17,7 @@
 #include "vtkPolyData.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <algorithm>
 #include <sstream>
 #include <string>
 
@@ -56,18 +57,22 @@ public:
     if (round > 0)
       text << ", round " << round;
     this->Filter->SetProgressText(text.str().c_str());
+    // The core's estimate can fall back (new bad elements appear); a progress bar must not.
+    this->Fraction = std::max(this->Fraction, std::min(1.0, fraction));
     // The first 5% belong to the input analysis.
-    this->Filter->UpdateProgress(0.05 + 0.95 * std::min(1.0, std::max(0.0, fraction)));
+    this->Filter->UpdateProgress(0.05 + 0.95 * this->Fraction);
   }
 
   bool abortRequested() override { return this->Filter->CheckAbort(); }
 
-  void warning(const std::string& message) override { this->Warnings.push_back(message); }
-
-  std::vector<std::string> Warnings;
+  void warning(const std::string& message) override
+  {
+    vtkWarningWithObjectMacro(this->Filter, << message);
+  }
 
 private:
   vtkIsoTetMesher* Filter;
+  double Fraction = 0;
 };
 
 isotet::Optimizer ToCoreOptimizer(int optimizer)
@@ -244,14 +249,7 @@ int vtkIsoTetMesher::RequestData(
 
     ProgressAdapter monitor(this);
     const isotet::TetMesh mesh = isotet::generateMesh(complex, criteria, options, &monitor);
-    for (const std::string& warning : monitor.Warnings)
-      vtkWarningMacro(<< warning);
-    if (mesh.stats.hitVertexLimit)
-      vtkWarningMacro("Refinement stopped at MaxVertices (" << this->MaxVertices
-                                                            << "); the criteria are not all met.");
-    if (mesh.stats.hitRoundLimit)
-      vtkWarningMacro("Refinement stopped at MaxRounds (" << this->MaxRounds
-                                                          << "); the criteria are not all met.");
+    // The core warns through the monitor when a limit or an abort stopped it.
     isotet_vtk::TetMeshToUnstructuredGrid(mesh, tetrahedra);
     isotet_vtk::BoundaryToPolyData(mesh, boundary);
     this->UpdateProgress(1.0);

@@ -27,6 +27,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -517,4 +518,61 @@ TEST(IsoTetMesherMesh, SizingFieldRefinesBeyondTheConstant)
   const vtkIdType fine = run(true);
   EXPECT_GT(coarse, 0);
   EXPECT_GT(fine, 2 * coarse);
+}
+
+TEST(IsoTetMesherMesh, ReportsProgressWithPhaseNames)
+{
+  vtkNew<vtkIsoTetMesher> mesher;
+  std::vector<std::string> texts;
+  std::vector<double> fractions;
+  vtkNew<vtkCallbackCommand> onProgress;
+  struct Record
+  {
+    vtkIsoTetMesher* mesher;
+    std::vector<std::string>* texts;
+    std::vector<double>* fractions;
+  } record{ mesher, &texts, &fractions };
+  onProgress->SetClientData(&record);
+  onProgress->SetCallback([](vtkObject*, unsigned long, void* data, void* progress) {
+    auto* r = static_cast<Record*>(data);
+    r->texts->push_back(r->mesher->GetProgressText() ? r->mesher->GetProgressText() : "");
+    r->fractions->push_back(*static_cast<double*>(progress));
+  });
+  mesher->AddObserver(vtkCommand::ProgressEvent, onProgress);
+  mesher->SetInputData(Sphere(24));
+  mesher->SetMaxEdgeLength(0.3);
+  mesher->SetOptimizerToNone();
+  mesher->SetPerturbSlivers(false);
+  mesher->Update();
+  ASSERT_GT(mesher->GetOutput()->GetNumberOfCells(), 0);
+  EXPECT_TRUE(MessageLog::Contains(texts, "IsoTet: analysing"));
+  EXPECT_TRUE(MessageLog::Contains(texts, "IsoTet: refinement, round "));
+  EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
+  EXPECT_EQ(fractions.back(), 1.0);
+}
+
+TEST(IsoTetMesherMesh, AbortAfterTheFirstRoundStopsWithoutCrashing)
+{
+  vtkNew<vtkIsoTetMesher> mesher;
+  MessageLog log(mesher);
+  vtkNew<vtkCallbackCommand> abortAfterFirstRound;
+  abortAfterFirstRound->SetCallback([](vtkObject* caller, unsigned long, void*, void*) {
+    auto* filter = static_cast<vtkIsoTetMesher*>(caller);
+    const char* text = filter->GetProgressText();
+    if (text && std::string(text).find(", round ") != std::string::npos)
+      filter->SetAbortExecute(1);
+  });
+  mesher->AddObserver(vtkCommand::ProgressEvent, abortAfterFirstRound);
+  mesher->SetInputData(Sphere(24));
+  mesher->SetMaxEdgeLength(0.05); // would take long without the abort
+  mesher->SetOptimizerToNone();
+  mesher->SetPerturbSlivers(false);
+  const auto start = std::chrono::steady_clock::now();
+  mesher->Update();
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_TRUE(log.Errors.empty()) << MessageLog::Join(log.Errors);
+  EXPECT_LT(seconds, 20.0);
+  // The aborted run must not have refined to the requested size.
+  EXPECT_LT(mesher->GetOutput()->GetNumberOfPoints(), 20000);
 }
