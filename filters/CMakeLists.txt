@@ -7,11 +7,13 @@ set(classes
 set(private_sources
   IsoTetSurfaceConversion.cxx
   IsoTetOutputConversion.cxx
-  IsoTetFieldProbe.cxx)
+  IsoTetFieldProbe.cxx
+  IsoTetGather.cxx)
 set(private_headers
   IsoTetSurfaceConversion.h
   IsoTetOutputConversion.h
-  IsoTetFieldProbe.h)
+  IsoTetFieldProbe.h
+  IsoTetGather.h)
 
 vtk_module_add_module(IsoTet::Filters
   CLASSES ${classes}

@@ -1,6 +1,7 @@
 #include "vtkIsoTetMesher.h"
 
 #include "IsoTetFieldProbe.h"
+#include "IsoTetGather.h"
 #include "IsoTetOutputConversion.h"
 #include "IsoTetSurfaceConversion.h"
 
@@ -13,12 +14,15 @@
 #include "vtkDataSetAttributes.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 vtkStandardNewMacro(vtkIsoTetMesher);
@@ -153,30 +157,98 @@ vtkPolyData* vtkIsoTetMesher::GetSurfaceFeaturesOutput()
   return vtkPolyData::SafeDownCast(this->GetOutputDataObject(SurfaceFeaturesPort));
 }
 
-vtkDataArray* vtkIsoTetMesher::SelectedArray(
-  int index, vtkInformationVector** inputs, int port, int& association)
+vtkDataArray* vtkIsoTetMesher::SelectedArray(int index, vtkDataObject* data, int& association)
 {
-  if (inputs[port]->GetNumberOfInformationObjects() == 0)
-    return nullptr;
-  return this->GetInputArrayToProcess(index, inputs, association);
+  return data ? this->GetInputArrayToProcess(index, data, association) : nullptr;
+}
+
+namespace
+{
+
+void RequireAssociation(vtkDataArray* array, int association, int expected, const char* message)
+{
+  if (array && association != expected)
+    throw std::invalid_argument(message);
+}
+
+/// An empty field (the constant criterion applies) when no array is selected.
+isotet::ScalarField FieldFromArray(
+  vtkDataSet* field, vtkDataArray* values, int association, const char* role)
+{
+  if (!values)
+    return {};
+  return isotet_vtk::MakeScalarField(
+    field, values, association == vtkDataObject::FIELD_ASSOCIATION_CELLS, role);
+}
+
+} // namespace
+
+isotet::SurfaceInput vtkIsoTetMesher::ConvertSurface(
+  vtkPolyData* input, vtkDataArray* featureFlags, vtkDataArray* patchIds)
+{
+  isotet_vtk::SurfaceConversionReport report;
+  isotet::SurfaceInput surface = isotet_vtk::SurfaceInputFromPolyData(
+    input, featureFlags, patchIds, this->FeatureAngle, report);
+  if (report.triangulatedPolygons > 0)
+    vtkWarningMacro("Triangulated " << report.triangulatedPolygons
+                                    << " non-triangle polygon(s) of the input.");
+  if (report.triangulatedStrips > 0)
+    vtkWarningMacro("Triangulated " << report.triangulatedStrips << " triangle strip(s).");
+  if (report.skippedDegenerateCells > 0)
+    vtkWarningMacro("Skipped " << report.skippedDegenerateCells
+                               << " polygon(s) with fewer than three points.");
+  if (report.ignoredVertexCells > 0)
+    vtkWarningMacro("Ignored " << report.ignoredVertexCells << " vertex cell(s).");
+  return surface;
+}
+
+isotet::Criteria vtkIsoTetMesher::MakeCriteria() const
+{
+  isotet::Criteria criteria;
+  criteria.maxEdgeLength = this->MaxEdgeLength;
+  criteria.approximationError = this->ApproximationError;
+  criteria.facetShapeBound = this->FacetShapeBound;
+  criteria.tetShapeBound = this->TetShapeBound;
+  criteria.preserveTopology = this->PreserveTopology;
+  criteria.manifoldBoundary = this->ManifoldBoundary;
+  return criteria;
+}
+
+isotet::MeshOptions vtkIsoTetMesher::MakeMeshOptions() const
+{
+  isotet::MeshOptions options;
+  options.optimizer = ToCoreOptimizer(this->Optimizer);
+  options.perturbSlivers = this->PerturbSlivers;
+  options.maxVertices = this->MaxVertices;
+  options.maxRounds = this->MaxRounds;
+  options.seed = static_cast<unsigned>(this->Seed);
+  return options;
 }
 
 int vtkIsoTetMesher::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkUnstructuredGrid* tetrahedra = vtkUnstructuredGrid::GetData(outputVector, TetrahedraPort);
   vtkPolyData* boundary = vtkPolyData::GetData(outputVector, BoundaryPort);
   vtkPolyData* features = vtkPolyData::GetData(outputVector, SurfaceFeaturesPort);
   tetrahedra->Initialize();
   boundary->Initialize();
   features->Initialize();
-  if (!input)
-  {
-    vtkErrorMacro("Input is not a vtkPolyData.");
-    return 1;
-  }
 
+  vtkSmartPointer<vtkPolyData> input = vtkPolyData::GetData(inputVector[0]);
+  const bool hasField = inputVector[1]->GetNumberOfInformationObjects() > 0;
+  vtkSmartPointer<vtkDataSet> field = hasField ? vtkDataSet::GetData(inputVector[1]) : nullptr;
+
+  // Meshing is serial: with several ranks, rank 0 meshes everything, the others stay empty.
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  if (isotet_vtk::IsDistributed(controller))
+  {
+    input = isotet_vtk::GatherSurfaceOnRoot(controller, input);
+    if (hasField)
+      field = isotet_vtk::GatherFieldOnRoot(controller, field);
+    if (controller->GetLocalProcessId() != 0)
+      return 1;
+  }
   // Analysis first: its result (Surface Features) is useful even when meshing fails.
   bool analysed = false;
   try
@@ -184,34 +256,14 @@ int vtkIsoTetMesher::RequestData(
     this->SetProgressText("IsoTet: analysing the input surface");
     this->UpdateProgress(0.0);
     int association;
-    vtkDataArray* featureFlags = this->SelectedArray(FeatureVertexArray, inputVector, 0, association);
-    if (featureFlags && association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
-    {
-      vtkErrorMacro("The feature vertex array must be point data.");
-      return 1;
-    }
-    vtkDataArray* patchIds = this->SelectedArray(PatchIdArray, inputVector, 0, association);
-    if (patchIds && association != vtkDataObject::FIELD_ASSOCIATION_CELLS)
-    {
-      vtkErrorMacro("The patch id array must be cell data.");
-      return 1;
-    }
-
-    isotet_vtk::SurfaceConversionReport report;
-    const isotet::SurfaceInput surface = isotet_vtk::SurfaceInputFromPolyData(
-      input, featureFlags, patchIds, this->FeatureAngle, report);
-    if (report.triangulatedPolygons > 0)
-      vtkWarningMacro("Triangulated " << report.triangulatedPolygons
-                                      << " non-triangle polygon(s) of the input.");
-    if (report.triangulatedStrips > 0)
-      vtkWarningMacro("Triangulated " << report.triangulatedStrips << " triangle strip(s).");
-    if (report.skippedDegenerateCells > 0)
-      vtkWarningMacro("Skipped " << report.skippedDegenerateCells
-                                 << " polygon(s) with fewer than three points.");
-    if (report.ignoredVertexCells > 0)
-      vtkWarningMacro("Ignored " << report.ignoredVertexCells << " vertex cell(s).");
-
-    const isotet::InputComplex complex = isotet::InputComplex::build(surface);
+    vtkDataArray* featureFlags = this->SelectedArray(FeatureVertexArray, input, association);
+    RequireAssociation(featureFlags, association, vtkDataObject::FIELD_ASSOCIATION_POINTS,
+      "The feature vertex array must be point data");
+    vtkDataArray* patchIds = this->SelectedArray(PatchIdArray, input, association);
+    RequireAssociation(patchIds, association, vtkDataObject::FIELD_ASSOCIATION_CELLS,
+      "The patch id array must be cell data");
+    const isotet::InputComplex complex =
+      isotet::InputComplex::build(this->ConvertSurface(input, featureFlags, patchIds));
     for (const std::string& warning : complex.warnings())
       vtkWarningMacro(<< warning);
     isotet_vtk::SurfaceFeaturesToPolyData(complex, features);
@@ -223,33 +275,19 @@ int vtkIsoTetMesher::RequestData(
       return 1;
     }
 
-    isotet::Criteria criteria;
-    criteria.maxEdgeLength = this->MaxEdgeLength;
-    criteria.approximationError = this->ApproximationError;
-    criteria.facetShapeBound = this->FacetShapeBound;
-    criteria.tetShapeBound = this->TetShapeBound;
-    criteria.preserveTopology = this->PreserveTopology;
-    criteria.manifoldBoundary = this->ManifoldBoundary;
-    if (vtkDataSet* field = vtkDataSet::GetData(inputVector[1]))
+    isotet::Criteria criteria = this->MakeCriteria();
+    if (field)
     {
-      if (vtkDataArray* sizing = this->SelectedArray(SizingArray, inputVector, 1, association))
-        criteria.sizingField = isotet_vtk::MakeScalarField(field, sizing,
-          association == vtkDataObject::FIELD_ASSOCIATION_CELLS, "Sizing field");
-      if (vtkDataArray* approx = this->SelectedArray(ApproximationArray, inputVector, 1, association))
-        criteria.approximationField = isotet_vtk::MakeScalarField(field, approx,
-          association == vtkDataObject::FIELD_ASSOCIATION_CELLS, "Approximation field");
+      vtkDataArray* sizing = this->SelectedArray(SizingArray, field, association);
+      criteria.sizingField = FieldFromArray(field, sizing, association, "Sizing field");
+      vtkDataArray* approx = this->SelectedArray(ApproximationArray, field, association);
+      criteria.approximationField =
+        FieldFromArray(field, approx, association, "Approximation field");
     }
-
-    isotet::MeshOptions options;
-    options.optimizer = ToCoreOptimizer(this->Optimizer);
-    options.perturbSlivers = this->PerturbSlivers;
-    options.maxVertices = this->MaxVertices;
-    options.maxRounds = this->MaxRounds;
-    options.seed = static_cast<unsigned>(this->Seed);
-
     ProgressAdapter monitor(this);
-    const isotet::TetMesh mesh = isotet::generateMesh(complex, criteria, options, &monitor);
     // The core warns through the monitor when a limit or an abort stopped it.
+    const isotet::TetMesh mesh =
+      isotet::generateMesh(complex, criteria, this->MakeMeshOptions(), &monitor);
     isotet_vtk::TetMeshToUnstructuredGrid(mesh, tetrahedra);
     isotet_vtk::BoundaryToPolyData(mesh, boundary);
     this->UpdateProgress(1.0);

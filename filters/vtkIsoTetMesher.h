@@ -38,6 +38,15 @@
 class vtkDataArray;
 class vtkPolyData;
 
+#ifndef __VTK_WRAP__
+namespace isotet
+{
+struct Criteria;
+struct MeshOptions;
+struct SurfaceInput;
+}
+#endif
+
 class ISOTETFILTERS_EXPORT vtkIsoTetMesher : public vtkUnstructuredGridAlgorithm
 {
 public:
@@ -180,8 +189,17 @@ protected:
   bool GenerateMesh = true;
 
 private:
-  /// A user-selected array, or null for "None" / absent / an unconnected port.
-  vtkDataArray* SelectedArray(int index, vtkInformationVector** inputs, int port, int& association);
+#ifndef __VTK_WRAP__
+  /// The input as the core wants it; warns about what the conversion changed.
+  isotet::SurfaceInput ConvertSurface(
+    vtkPolyData* input, vtkDataArray* featureFlags, vtkDataArray* patchIds);
+  /// The criteria and options from the properties (sizing fields are added by the caller).
+  isotet::Criteria MakeCriteria() const;
+  isotet::MeshOptions MakeMeshOptions() const;
+#endif
+
+  /// The user-selected array `index` of `data`, or null for "None", absent, or no data.
+  vtkDataArray* SelectedArray(int index, vtkDataObject* data, int& association);
 
   vtkIsoTetMesher(const vtkIsoTetMesher&) = delete;
   void operator=(const vtkIsoTetMesher&) = delete;

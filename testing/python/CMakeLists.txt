@@ -23,3 +23,18 @@ set_tests_properties(python.read_cli_mesh PROPERTIES
   LABELS python
   DEPENDS cli.mesh_part
   FAIL_REGULAR_EXPRESSION "${fail_on_errors}")
+
+# The same filter under MPI: pieces are gathered on rank 0 (DESIGN: no parallel Delaunay).
+find_program(ISOTET_PVBATCH NAMES pvbatch HINTS "${ParaView_PREFIX_PATH}/bin"
+  DOC "pvbatch used by the MPI test")
+if(ISOTET_PVBATCH AND MPIEXEC_EXECUTABLE)
+  # Open MPI refuses root and more ranks than cores without these; set to "" elsewhere.
+  set(ISOTET_MPIEXEC_PREFLAGS "--allow-run-as-root;--oversubscribe" CACHE STRING
+    "mpiexec flags placed before -n for the MPI test")
+  add_test(NAME python.parallel_gather
+    COMMAND "${MPIEXEC_EXECUTABLE}" ${ISOTET_MPIEXEC_PREFLAGS} ${MPIEXEC_NUMPROC_FLAG} 2
+      "${ISOTET_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/TestIsoTetParallel.py" "${ISOTET_PLUGIN_FILE}")
+  set_tests_properties(python.parallel_gather PROPERTIES
+    LABELS "python;mpi"
+    FAIL_REGULAR_EXPRESSION "${fail_on_errors}")
+endif()
