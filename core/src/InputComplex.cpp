@@ -503,6 +503,31 @@ InputComplex InputComplex::build(const SurfaceInput& input)
   return complex;
 }
 
+Similarity InputComplex::canonicalFrame() const
+{
+  Similarity frame;
+  double extent = 0;
+  for (int k = 0; k < 3; ++k)
+  {
+    frame.origin[k] = 0.5 * (Bounds.min[k] + Bounds.max[k]);
+    extent = std::max(extent, Bounds.max[k] - Bounds.min[k]);
+  }
+  frame.scale = extent > 0 ? extent : 1.0;
+  return frame;
+}
+
+InputComplex InputComplex::inFrame(const Similarity& frame) const
+{
+  InputComplex local = *this;
+  for (auto& p : local.Points)
+    p = frame.toLocal(p);
+  local.Bounds = {frame.toLocal(Bounds.min), frame.toLocal(Bounds.max)};
+  const double volumeScale = frame.scale * frame.scale * frame.scale;
+  for (auto& c : local.Components)
+    c.enclosedVolume /= volumeScale;
+  return local;
+}
+
 std::vector<std::array<int, 2>> detectSharpEdges(const std::vector<Vec3>& points,
                                                  const std::vector<std::vector<int>>& faces, double angleDegrees)
 {

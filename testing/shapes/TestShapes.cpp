@@ -7,10 +7,11 @@
 
 namespace isotet::shapes {
 
-SurfaceInput cube(double size, const Vec3& center, int n)
+SurfaceInput cube(double size, const Vec3& center, int n) { return box({size, size, size}, center, n); }
+
+SurfaceInput box(const Vec3& size, const Vec3& center, int n, bool inward)
 {
   SurfaceInput s;
-  const double h = size / 2;
   std::map<std::array<long, 3>, int> index; // grid coordinates -> point, shares face borders
   auto vertex = [&](std::array<long, 3> g) {
     auto it = index.find(g);
@@ -18,7 +19,7 @@ SurfaceInput cube(double size, const Vec3& center, int n)
       return it->second;
     Vec3 p;
     for (int k = 0; k < 3; ++k)
-      p[k] = center[k] - h + size * static_cast<double>(g[k]) / n;
+      p[k] = center[k] - size[k] / 2 + size[k] * static_cast<double>(g[k]) / n;
     s.points.push_back(p);
     return index[g] = static_cast<int>(s.points.size()) - 1;
   };
@@ -39,7 +40,7 @@ SurfaceInput cube(double size, const Vec3& center, int n)
             return vertex(g);
           };
           int a = at(0, 0), b = at(1, 0), c = at(1, 1), d = at(0, 1);
-          if (side == 1)
+          if ((side == 1) != inward)
           {
             s.faces.push_back({a, b, c});
             s.faces.push_back({a, c, d});

@@ -9,6 +9,10 @@ namespace isotet::shapes {
 /// quads split in two; the 12 cube edges are tagged sharp. Outward oriented.
 SurfaceInput cube(double size = 1.0, const Vec3& center = {0, 0, 0}, int n = 2);
 
+/// Axis-aligned box with the given edge lengths, otherwise like cube(); `inward` flips
+/// it (an inner sheet that bounds a cavity).
+SurfaceInput box(const Vec3& size, const Vec3& center = {0, 0, 0}, int n = 2, bool inward = false);
+
 /// Icosphere (subdivided icosahedron), outward unless `inward`. No sharp edges.
 SurfaceInput sphere(double radius = 1.0, const Vec3& center = {0, 0, 0}, int subdivisions = 3,
                     bool inward = false);

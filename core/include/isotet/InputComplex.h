@@ -82,6 +82,21 @@ std::vector<std::array<int, 2>> detectSharpEdges(const std::vector<Vec3>& points
                                                  const std::vector<std::vector<int>>& faces,
                                                  double angleDegrees);
 
+/// A similarity x' = (x - origin) / scale: the mesher works in a canonical frame so that
+/// the result does not depend on the input's units or distance from the origin.
+struct Similarity
+{
+  Vec3 origin{0, 0, 0};
+  double scale = 1;
+  // Divides rather than multiplying by 1 / scale: points at simple fractions of the
+  // extent then map to the same doubles whatever the units.
+  Vec3 toLocal(const Vec3& x) const
+  {
+    return {(x[0] - origin[0]) / scale, (x[1] - origin[1]) / scale, (x[2] - origin[2]) / scale};
+  }
+  Vec3 toWorld(const Vec3& x) const { return origin + scale * x; }
+};
+
 class InputComplex
 {
 public:
@@ -106,6 +121,11 @@ public:
   int vertexCrease(int vertex) const { return VertexCrease[vertex]; }
   /// Index into featureVertices() of a feature vertex, -1 otherwise.
   int vertexFeature(int vertex) const { return VertexFeature[vertex]; }
+
+  /// The frame that centres the bounding box and scales its largest extent to 1.
+  Similarity canonicalFrame() const;
+  /// A copy with every point mapped by frame.toLocal (bounds and volumes follow).
+  InputComplex inFrame(const Similarity& frame) const;
 
   /// Non-fatal remarks made during analysis (e.g. "component 0 was inward and was flipped").
   const std::vector<std::string>& warnings() const { return Warnings; }
