@@ -11,11 +11,13 @@
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkDataSet.h"
+#include "vtkCellData.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
@@ -40,9 +42,7 @@ enum Port
 enum ArrayIndex
 {
   FeatureVertexArray = 0,
-  PatchIdArray = 1,
-  SizingArray = 2,
-  ApproximationArray = 3
+  PatchIdArray = 1
 };
 
 /// Reports core progress through the algorithm, maps abort requests and warnings.
@@ -115,9 +115,12 @@ vtkIsoTetMesher::vtkIsoTetMesher()
   this->SetInputArrayToProcess(
     FeatureVertexArray, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "None");
   this->SetInputArrayToProcess(PatchIdArray, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "None");
-  this->SetInputArrayToProcess(SizingArray, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "None");
-  this->SetInputArrayToProcess(
-    ApproximationArray, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "None");
+}
+
+vtkIsoTetMesher::~vtkIsoTetMesher()
+{
+  this->SetSizingArrayName(nullptr);
+  this->SetApproximationArrayName(nullptr);
 }
 
 int vtkIsoTetMesher::FillInputPortInformation(int port, vtkInformation* info)
@@ -171,14 +174,18 @@ void RequireAssociation(vtkDataArray* array, int association, int expected, cons
     throw std::invalid_argument(message);
 }
 
-/// An empty field (the constant criterion applies) when no array is selected.
-isotet::ScalarField FieldFromArray(
-  vtkDataSet* field, vtkDataArray* values, int association, const char* role)
+/// The field's point (else cell) array `name`; an empty field, so that the constant
+/// criterion applies, when no name is given.
+isotet::ScalarField FieldFromArray(vtkDataSet* field, const char* name, const char* role)
 {
-  if (!values)
+  if (!name || !*name)
     return {};
-  return isotet_vtk::MakeScalarField(
-    field, values, association == vtkDataObject::FIELD_ASSOCIATION_CELLS, role);
+  if (vtkDataArray* values = field->GetPointData()->GetArray(name))
+    return isotet_vtk::MakeScalarField(field, values, false, role);
+  if (vtkDataArray* values = field->GetCellData()->GetArray(name))
+    return isotet_vtk::MakeScalarField(field, values, true, role);
+  throw std::invalid_argument(
+    std::string(role) + " has no point or cell array named '" + name + "'");
 }
 
 } // namespace
@@ -278,11 +285,14 @@ int vtkIsoTetMesher::RequestData(
     isotet::Criteria criteria = this->MakeCriteria();
     if (field)
     {
-      vtkDataArray* sizing = this->SelectedArray(SizingArray, field, association);
-      criteria.sizingField = FieldFromArray(field, sizing, association, "Sizing field");
-      vtkDataArray* approx = this->SelectedArray(ApproximationArray, field, association);
+      criteria.sizingField = FieldFromArray(field, this->SizingArrayName, "Sizing field");
       criteria.approximationField =
-        FieldFromArray(field, approx, association, "Approximation field");
+        FieldFromArray(field, this->ApproximationArrayName, "Approximation field");
+    }
+    else if ((this->SizingArrayName && *this->SizingArrayName) ||
+      (this->ApproximationArrayName && *this->ApproximationArrayName))
+    {
+      vtkWarningMacro("A sizing array name is set but no sizing field is connected (port 1).");
     }
     ProgressAdapter monitor(this);
     // The core warns through the monitor when a limit or an abort stopped it.
@@ -332,4 +342,8 @@ void vtkIsoTetMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Optimizer: " << OptimizerName(this->Optimizer) << "\n";
   os << indent << "PerturbSlivers: " << this->PerturbSlivers << "\n";
   os << indent << "GenerateMesh: " << this->GenerateMesh << "\n";
+  os << indent << "SizingArrayName: " << (this->SizingArrayName ? this->SizingArrayName : "(none)")
+     << "\n";
+  os << indent << "ApproximationArrayName: "
+     << (this->ApproximationArrayName ? this->ApproximationArrayName : "(none)") << "\n";
 }

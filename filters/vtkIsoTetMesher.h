@@ -13,8 +13,9 @@
  * SetInputArrayToProcess): index 0, a point array whose nonzero values mark tip and cusp
  * vertices; index 1, a cell array of patch ids.
  *
- * Input port 1 (vtkDataSet, optional): sizing field. Array index 2 is probed as the
- * maximum edge length, array index 3 as the approximation error.
+ * Input port 1 (vtkDataSet, optional): sizing field. Its point or cell array named
+ * SizingArrayName is probed as the maximum edge length, ApproximationArrayName as the
+ * approximation error.
  *
  * Output port 0 "Tetrahedra" (vtkUnstructuredGrid of VTK_TETRA): cell arrays SubdomainId,
  * MinDihedralAngle and
@@ -155,6 +156,19 @@ public:
   vtkBooleanMacro(GenerateMesh, bool);
   ///@}
 
+  ///@{
+  /**
+   * Names of the sizing field's point or cell arrays giving the maximum edge length and
+   * the approximation error (positive values). Unset or empty: the constants apply.
+   * Names rather than array selections: ParaView's array list of an unconnected optional
+   * input is empty, which its panel reports as errors.
+   */
+  vtkSetStringMacro(SizingArrayName);
+  vtkGetStringMacro(SizingArrayName);
+  vtkSetStringMacro(ApproximationArrayName);
+  vtkGetStringMacro(ApproximationArrayName);
+  ///@}
+
   /** Connects the optional sizing field (input port 1). */
   void SetSizingFieldConnection(vtkAlgorithmOutput* output)
   {
@@ -167,7 +181,7 @@ public:
 
 protected:
   vtkIsoTetMesher();
-  ~vtkIsoTetMesher() override = default;
+  ~vtkIsoTetMesher() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
@@ -187,6 +201,8 @@ protected:
   int Optimizer = OPTIMIZER_NATURAL_ODT;
   bool PerturbSlivers = true;
   bool GenerateMesh = true;
+  char* SizingArrayName = nullptr;
+  char* ApproximationArrayName = nullptr;
 
 private:
 #ifndef __VTK_WRAP__

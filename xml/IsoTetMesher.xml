@@ -49,8 +49,6 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkDataSet" />
         </DataTypeDomain>
-        <InputArrayDomain name="field_array" attribute_type="any"
-          number_of_components="1" optional="1" />
         <Documentation>
           Optional dataset whose arrays give the local maximum edge length and approximation
           error. It is probed at the points where the mesher evaluates the criteria;
@@ -76,16 +74,11 @@
       </DoubleVectorProperty>
 
       <StringVectorProperty name="SizingArray" label="Sizing Array"
-        command="SetInputArrayToProcess" number_of_elements="5"
-        element_types="0 0 0 0 2" default_values="2">
-        <ArrayListDomain name="array_list" input_domain_name="field_array" none_string="None">
-          <RequiredProperties>
-            <Property name="SizingField" function="Input" />
-          </RequiredProperties>
-        </ArrayListDomain>
+        command="SetSizingArrayName" number_of_elements="1" default_values="">
         <Documentation>
-          Array of the sizing field holding the maximum edge length (positive values, point
-          or cell data). None: use Max Edge Length everywhere.
+          Name of the Sizing Field's point or cell array holding the maximum edge length
+          (positive values). Empty: use Max Edge Length everywhere. Connect the Sizing Field
+          with Edit > Change Input.
         </Documentation>
       </StringVectorProperty>
 
@@ -104,16 +97,11 @@
       </DoubleVectorProperty>
 
       <StringVectorProperty name="ApproximationArray" label="Approximation Array"
-        command="SetInputArrayToProcess" number_of_elements="5"
-        element_types="0 0 0 0 2" default_values="3" panel_visibility="advanced">
-        <ArrayListDomain name="array_list" input_domain_name="field_array" none_string="None">
-          <RequiredProperties>
-            <Property name="SizingField" function="Input" />
-          </RequiredProperties>
-        </ArrayListDomain>
+        command="SetApproximationArrayName" number_of_elements="1" default_values=""
+        panel_visibility="advanced">
         <Documentation>
-          Array of the sizing field holding the approximation error (positive values).
-          None: use Approximation Error everywhere.
+          Name of the Sizing Field's point or cell array holding the approximation error
+          (positive values). Empty: use Approximation Error everywhere.
         </Documentation>
       </StringVectorProperty>
 

@@ -396,13 +396,28 @@ TEST(IsoTetMesherErrors, NonPositiveSizingFieldIsAnErrorButFeaturesRemain)
   MessageLog log(mesher);
   mesher->SetInputData(0, Sphere());
   mesher->SetInputData(1, field);
-  mesher->SetInputArrayToProcess(2, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "size");
+  mesher->SetSizingArrayName("size");
   mesher->Update();
   ASSERT_EQ(log.Errors.size(), 1u) << MessageLog::Join(log.Errors);
   EXPECT_TRUE(MessageLog::Contains(log.Errors, "Meshing failed: Sizing field array 'size' must be positive"))
     << log.Errors[0];
   EXPECT_EQ(mesher->GetOutput()->GetNumberOfCells(), 0);
   EXPECT_EQ(FieldValue(mesher->GetSurfaceFeaturesOutput(), "Patches"), 1);
+}
+
+TEST(IsoTetMesherErrors, UnknownSizingArrayIsAnError)
+{
+  vtkNew<vtkImageData> field;
+  field->SetDimensions(2, 2, 2);
+  vtkNew<vtkIsoTetMesher> mesher;
+  MessageLog log(mesher);
+  mesher->SetInputData(0, Sphere());
+  mesher->SetInputData(1, field);
+  mesher->SetSizingArrayName("nothing");
+  mesher->Update();
+  ASSERT_EQ(log.Errors.size(), 1u) << MessageLog::Join(log.Errors);
+  EXPECT_TRUE(MessageLog::Contains(log.Errors, "Sizing field has no point or cell array named 'nothing'"))
+    << log.Errors[0];
 }
 
 TEST(IsoTetMesherProperties, SettersClampToTheirRanges)
@@ -506,7 +521,7 @@ TEST(IsoTetMesherMesh, SizingFieldRefinesBeyondTheConstant)
     if (withField)
     {
       mesher->SetInputData(1, field);
-      mesher->SetInputArrayToProcess(2, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "size");
+      mesher->SetSizingArrayName("size");
     }
     mesher->SetMaxEdgeLength(0.6);
     mesher->SetOptimizerToNone();

@@ -38,3 +38,18 @@ if(ISOTET_PVBATCH AND MPIEXEC_EXECUTABLE)
     LABELS "python;mpi"
     FAIL_REGULAR_EXPRESSION "${fail_on_errors}")
 endif()
+
+# The GUI: panel built from the XML, meshing and rendering, under a virtual X server.
+find_program(ISOTET_PARAVIEW NAMES paraview HINTS "${ParaView_PREFIX_PATH}/bin"
+  DOC "paraview GUI used by the GUI test")
+find_program(ISOTET_XVFB_RUN NAMES xvfb-run DOC "xvfb-run (Debian package xvfb) for the GUI test")
+if(ISOTET_PARAVIEW AND ISOTET_XVFB_RUN)
+  add_test(NAME python.gui
+    COMMAND "${ISOTET_XVFB_RUN}" -a -s "-screen 0 1280x1024x24"
+      "${ISOTET_PARAVIEW}" "--script=${CMAKE_CURRENT_SOURCE_DIR}/TestIsoTetGui.py" --exit)
+  set_tests_properties(python.gui PROPERTIES
+    LABELS "python;gui"
+    ENVIRONMENT "ISOTET_PLUGIN=${ISOTET_PLUGIN_FILE};ISOTET_SCREENSHOT=${CMAKE_CURRENT_BINARY_DIR}/isotet-gui.png"
+    PASS_REGULAR_EXPRESSION "IsoTet GUI: [1-9][0-9]* tets rendered"
+    FAIL_REGULAR_EXPRESSION "${fail_on_errors}")
+endif()

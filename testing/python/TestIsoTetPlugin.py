@@ -26,7 +26,12 @@ LoadPlugin(plugin_path, remote=False, ns=globals())
 check("IsotropicTetMesher" in globals(), "LoadPlugin did not define IsotropicTetMesher")
 
 sphere = Sphere(Radius=1.0, ThetaResolution=24, PhiResolution=24)
+sphere.UpdatePipeline()
 mesher = IsotropicTetMesher(Input=sphere)
+# BoundsDomain defaults: 5% and 0.2% of the input's largest extent (2 for this sphere).
+check(abs(mesher.MaxEdgeLength - 0.1) < 1e-9, "MaxEdgeLength default %s" % mesher.MaxEdgeLength)
+check(abs(mesher.ApproximationError - 0.004) < 1e-9,
+      "ApproximationError default %s" % mesher.ApproximationError)
 names = [mesher.SMProxy.GetOutputPortName(i) for i in range(3)]
 check(names == ["Tetrahedra", "Boundary", "Surface Features"], "output ports: %s" % names)
 
