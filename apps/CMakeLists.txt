@@ -15,4 +15,8 @@ if(EXISTS "${PROJECT_SOURCE_DIR}/core/include/isotet/SurfaceIO.h")
 else()
   message(WARNING "isotet/SurfaceIO.h not found: isotet-mesh will not read .off files")
 endif()
+# Installed, it finds the core in lib/ and the filter module beside the plugin.
+file(RELATIVE_PATH isotet_bin_to_lib "/${CMAKE_INSTALL_BINDIR}" "/${CMAKE_INSTALL_LIBDIR}")
+set_target_properties(isotet-mesh PROPERTIES INSTALL_RPATH
+  "$ORIGIN/${isotet_bin_to_lib};$ORIGIN/${isotet_bin_to_lib}/${ISOTET_PLUGIN_SUBDIRECTORY}/IsoTet")
 install(TARGETS isotet-mesh RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
