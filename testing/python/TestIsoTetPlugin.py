@@ -65,3 +65,16 @@ check(boundary.GetNumberOfPolys() > 0, "empty Boundary output")
 check(boundary.GetCellData().GetArray("PatchId") is not None, "Boundary lacks PatchId")
 print("IsoTet plugin: %d tets, %d boundary triangles" % (tets.GetNumberOfCells(),
                                                          boundary.GetNumberOfPolys()))
+
+# Sizing field on input port 1: a uniform 0.25 everywhere must refine well beyond the
+# constant 0.6 that applies without it.
+mesher.MaxEdgeLength = 0.6
+mesher.UpdatePipeline()
+coarse = mesher.GetDataInformation(0).GetNumberOfPoints()
+field = Calculator(Input=Wavelet(), Function="0.25", ResultArrayName="size")
+mesher.SizingField = field
+mesher.SizingArray = "size"
+mesher.UpdatePipeline()
+fine = mesher.GetDataInformation(0).GetNumberOfPoints()
+check(fine > 2 * coarse, "sizing field ignored: %d points with it, %d without" % (fine, coarse))
+print("IsoTet plugin sizing field: %d points (constant 0.6: %d)" % (fine, coarse))
