@@ -66,15 +66,22 @@ check(boundary.GetCellData().GetArray("PatchId") is not None, "Boundary lacks Pa
 print("IsoTet plugin: %d tets, %d boundary triangles" % (tets.GetNumberOfCells(),
                                                          boundary.GetNumberOfPolys()))
 
-# Sizing field on input port 1: a uniform 0.25 everywhere must refine well beyond the
-# constant 0.6 that applies without it.
+# Sizing field on input port 1: a uniform 0.25 must mesh like the constant 0.25, not like
+# the constant 0.6 that applies where no field is given.
+def mesh_points():
+    mesher.UpdatePipeline()
+    return mesher.GetDataInformation(0).GetNumberOfPoints()
+
+
+mesher.MaxEdgeLength = 0.25
+reference = mesh_points()
 mesher.MaxEdgeLength = 0.6
-mesher.UpdatePipeline()
-coarse = mesher.GetDataInformation(0).GetNumberOfPoints()
+coarse = mesh_points()
 field = Calculator(Input=Wavelet(), Function="0.25", ResultArrayName="size")
 mesher.SizingField = field
 mesher.SizingArray = "size"
-mesher.UpdatePipeline()
-fine = mesher.GetDataInformation(0).GetNumberOfPoints()
-check(fine > 2 * coarse, "sizing field ignored: %d points with it, %d without" % (fine, coarse))
-print("IsoTet plugin sizing field: %d points (constant 0.6: %d)" % (fine, coarse))
+fine = mesh_points()
+check(abs(fine - reference) < 0.1 * reference and fine > 1.2 * coarse,
+      "sizing field: %d points; constant 0.25: %d, constant 0.6: %d" % (fine, reference, coarse))
+print("IsoTet plugin sizing field: %d points (constant 0.25: %d, 0.6: %d)"
+      % (fine, reference, coarse))
