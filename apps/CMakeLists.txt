@@ -19,4 +19,5 @@ endif()
 file(RELATIVE_PATH isotet_bin_to_lib "/${CMAKE_INSTALL_BINDIR}" "/${CMAKE_INSTALL_LIBDIR}")
 set_target_properties(isotet-mesh PROPERTIES INSTALL_RPATH
   "$ORIGIN/${isotet_bin_to_lib};$ORIGIN/${isotet_bin_to_lib}/${ISOTET_PLUGIN_SUBDIRECTORY}/IsoTet")
+target_compile_options(isotet-mesh PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 install(TARGETS isotet-mesh RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

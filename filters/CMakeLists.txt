@@ -20,3 +20,4 @@ vtk_module_add_module(IsoTet::Filters
   SOURCES ${private_sources}
   PRIVATE_HEADERS ${private_headers})
 vtk_module_link(IsoTet::Filters PRIVATE IsoTet::Core)
+vtk_module_compile_options(IsoTet::Filters PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)

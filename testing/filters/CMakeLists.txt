@@ -73,3 +73,6 @@ isotet_cli_test(bad_option
 isotet_cli_test(no_output
   ARGS "${ISOTET_SHARED_DATA_DIR}/part.off"
   EXIT 1 STDERR "^error: no output file")
+isotet_cli_test(help
+  ARGS --help
+  EXIT 0 STDOUT "^usage: isotet-mesh INPUT -o OUTPUT.vtu")
