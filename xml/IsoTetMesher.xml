@@ -277,6 +277,8 @@
       <Hints>
         <ShowInMenu category="IsoTet" />
         <Visibility replace_input="0" />
+        <RepresentationType view="RenderView" type="Surface With Edges" port="0" />
+        <RepresentationType view="RenderView" type="Surface With Edges" port="1" />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

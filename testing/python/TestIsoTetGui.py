@@ -16,6 +16,11 @@ SetActiveSource(mesher)  # builds the properties panel from the XML
 mesher.MaxEdgeLength = 0.3
 mesher.Optimizer = "None"
 mesher.PerturbSlivers = 0
+for port in (0, 1):
+    shown = Show(OutputPort(mesher, port))
+    if shown.Representation != "Surface With Edges":
+        raise RuntimeError("port %d shows as %s, not Surface With Edges" % (port, shown.Representation))
+    Hide(OutputPort(mesher, port))
 clip = Clip(Input=OutputPort(mesher, 0))
 clip.ClipType = "Plane"
 clip.Crinkleclip = 1
