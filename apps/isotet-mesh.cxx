@@ -13,6 +13,8 @@
 #include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkDataSet.h"
+#include "vtkDataSetReader.h"
 #include "vtkFieldData.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
@@ -25,6 +27,7 @@
 #include "vtkSTLReader.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkXMLGenericDataObjectReader.h"
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
 #include "vtkXMLUnstructuredGridWriter.h"
@@ -46,13 +49,19 @@ const char* const Usage =
   "         [--tet-ratio S] [--feature-angle DEG] [--optimizer nodt|lloyd|none]\n"
   "         [--no-perturb] [--topology] [--manifold] [--seed N] [--max-vertices N]\n"
   "         [--analyze-only] [--features OUT.vtp] [--quiet]\n"
-  "INPUT: .off .stl .obj .ply .vtp .vtk (polygonal surface; lines tag sharp edges)\n";
+  "         [--sizing-field FIELD --sizing-array NAME [--approx-array NAME]]\n"
+  "INPUT: .off .stl .obj .ply .vtp .vtk (polygonal surface; lines tag sharp edges)\n"
+  "FIELD: any VTK dataset (.vti .vtu .vtp .vts .vtr .vtk) whose point or cell arrays give\n"
+  "       the local maximum edge length (--sizing-array) and approximation error\n";
 
 struct Arguments
 {
   std::string input;
   std::string output;
   std::string features;
+  std::string sizingField;
+  std::string sizingArray;
+  std::string approxArray;
   double size = 0;
   double approx = 0;
   double facetRatio = 2;
@@ -148,6 +157,12 @@ Arguments ParseArguments(int argc, char* argv[])
       args.features = value();
     else if (word == "--quiet")
       args.quiet = true;
+    else if (word == "--sizing-field")
+      args.sizingField = value();
+    else if (word == "--sizing-array")
+      args.sizingArray = value();
+    else if (word == "--approx-array")
+      args.approxArray = value();
     else if (!word.empty() && word[0] == '-')
       throw std::runtime_error("unknown option " + word);
     else if (args.input.empty())
@@ -161,6 +176,8 @@ Arguments ParseArguments(int argc, char* argv[])
     throw std::runtime_error("no input file");
   if (args.output.empty() && !args.analyzeOnly)
     throw std::runtime_error("no output file (-o OUTPUT.vtu), and not --analyze-only");
+  if (args.sizingField.empty() != (args.sizingArray.empty() && args.approxArray.empty()))
+    throw std::runtime_error("--sizing-field needs --sizing-array or --approx-array, and back");
   return args;
 }
 
@@ -347,6 +364,40 @@ vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path, MessageCollect
   return surface;
 }
 
+/// Any VTK dataset file: the XML formats by their header, legacy .vtk by vtkDataSetReader.
+vtkSmartPointer<vtkDataSet> ReadField(const std::string& path, MessageCollector& messages)
+{
+  if (!FileExists(path))
+    throw std::runtime_error("cannot read " + path + ": no such file or not readable");
+  vtkSmartPointer<vtkAlgorithm> reader;
+  if (Extension(path) == "vtk")
+  {
+    auto legacy = vtkSmartPointer<vtkDataSetReader>::New();
+    legacy->SetFileName(path.c_str());
+    reader = legacy;
+  }
+  else
+  {
+    auto xml = vtkSmartPointer<vtkXMLGenericDataObjectReader>::New();
+    xml->SetFileName(path.c_str());
+    reader = xml;
+  }
+  messages.Watch(reader);
+  reader->Update();
+  try
+  {
+    messages.ThrowIfError();
+  }
+  catch (const std::runtime_error& error)
+  {
+    throw std::runtime_error("cannot read " + path + ": " + error.what());
+  }
+  auto* field = vtkDataSet::SafeDownCast(reader->GetOutputDataObject(0));
+  if (!field || field->GetNumberOfPoints() == 0)
+    throw std::runtime_error("cannot read " + path + ": no dataset in the file");
+  return field;
+}
+
 int FieldInt(vtkFieldData* fields, const char* name)
 {
   vtkDataArray* array = fields ? fields->GetArray(name) : nullptr;
@@ -432,6 +483,12 @@ int Run(int argc, char* argv[])
   mesher->SetSeed(args.seed);
   mesher->SetMaxVertices(args.maxVertices);
   mesher->SetGenerateMesh(!args.analyzeOnly);
+  if (!args.sizingField.empty())
+  {
+    mesher->SetInputData(1, ReadField(args.sizingField, messages));
+    mesher->SetSizingArrayName(args.sizingArray.c_str());
+    mesher->SetApproximationArrayName(args.approxArray.c_str());
+  }
 
   const auto start = std::chrono::steady_clock::now();
   mesher->Update();

@@ -76,3 +76,19 @@ isotet_cli_test(no_output
 isotet_cli_test(help
   ARGS --help
   EXIT 0 STDOUT "^usage: isotet-mesh INPUT -o OUTPUT.vtu")
+
+add_test(NAME cli.sizing_field COMMAND ${CMAKE_COMMAND}
+  "-DMESH=$<TARGET_FILE:isotet-mesh>"
+  "-DINPUT=${ISOTET_SHARED_DATA_DIR}/part.off"
+  "-DFIELD=${CMAKE_CURRENT_SOURCE_DIR}/../data/sizing/uniform-0.05.vtk"
+  "-DOUT=${cli_out}"
+  -P "${CMAKE_CURRENT_SOURCE_DIR}/CompareSizing.cmake")
+set_tests_properties(cli.sizing_field PROPERTIES LABELS cli)
+isotet_cli_test(sizing_field_without_array
+  ARGS "${ISOTET_SHARED_DATA_DIR}/part.off" -o "${cli_out}/x.vtu"
+    --sizing-field "${CMAKE_CURRENT_SOURCE_DIR}/../data/sizing/uniform-0.05.vtk"
+  EXIT 1 STDERR "error: --sizing-field needs --sizing-array")
+isotet_cli_test(sizing_field_unknown_array
+  ARGS "${ISOTET_SHARED_DATA_DIR}/part.off" -o "${cli_out}/x.vtu" --optimizer none --no-perturb
+    --sizing-field "${CMAKE_CURRENT_SOURCE_DIR}/../data/sizing/uniform-0.05.vtk" --sizing-array nope
+  EXIT 1 STDERR "error: Meshing failed: Sizing field has no point or cell array named 'nope'")
