@@ -17,6 +17,7 @@
 #include "vtkNew.h"
 #include "vtkPlaneSource.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkSphereSource.h"
@@ -315,6 +316,47 @@ TEST(IsoTetMesherConversion, QuadsAreTriangulatedWithAWarning)
   EXPECT_EQ(FieldValue(features, "Triangles"), 12);
   EXPECT_EQ(FieldValue(features, "Creases"), 12);
   EXPECT_EQ(FieldValue(features, "Patches"), 6);
+}
+
+/// An L-shaped prism whose caps are single hexagons, listed from a vertex where a
+/// triangle fan would leave the polygon (and overlap the cap's other triangles).
+vtkSmartPointer<vtkPolyData> LPrismWithHexagonCaps()
+{
+  const double outline[6][2] = { { 0, 2 }, { 0, 0 }, { 2, 0 }, { 2, 1 }, { 1, 1 }, { 1, 2 } };
+  vtkNew<vtkPoints> points;
+  for (double z : { 0.0, 1.0 })
+    for (const auto& xy : outline)
+      points->InsertNextPoint(xy[0], xy[1], z);
+  vtkNew<vtkCellArray> polys;
+  const vtkIdType bottom[6] = { 5, 4, 3, 2, 1, 0 }; // clockwise from above: faces -z
+  const vtkIdType top[6] = { 6, 7, 8, 9, 10, 11 };
+  polys->InsertNextCell(6, bottom);
+  polys->InsertNextCell(6, top);
+  for (vtkIdType i = 0; i < 6; ++i)
+  {
+    const vtkIdType j = (i + 1) % 6;
+    const vtkIdType side[4] = { i, j, j + 6, i + 6 };
+    polys->InsertNextCell(4, side);
+  }
+  auto prism = vtkSmartPointer<vtkPolyData>::New();
+  prism->SetPoints(points);
+  prism->SetPolys(polys);
+  return prism;
+}
+
+TEST(IsoTetMesherConversion, NonConvexPolygonsAreEarClippedNotFanned)
+{
+  vtkNew<vtkIsoTetMesher> mesher;
+  MessageLog log(mesher);
+  AnalyseOnly(mesher, LPrismWithHexagonCaps());
+  EXPECT_TRUE(log.Errors.empty()) << MessageLog::Join(log.Errors);
+  EXPECT_TRUE(MessageLog::Contains(log.Warnings, "Triangulated 8 non-triangle polygon"))
+    << MessageLog::Join(log.Warnings);
+  vtkPolyData* features = mesher->GetSurfaceFeaturesOutput();
+  EXPECT_EQ(FieldValue(features, "Triangles"), 2 * 4 + 6 * 2);
+  EXPECT_EQ(FieldValue(features, "Patches"), 8);
+  EXPECT_EQ(FieldValue(features, "Corners"), 12);
+  EXPECT_EQ(FieldValue(features, "Creases"), 18);
 }
 
 TEST(IsoTetMesherConversion, TriangleStripsAreTriangulatedWithAWarning)
