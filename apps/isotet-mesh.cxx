@@ -495,13 +495,18 @@ int Run(int argc, char* argv[])
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   messages.PrintWarnings(args.quiet);
-  // The analysis stands even when meshing failed: print it before the error.
-  if (mesher->GetSurfaceFeaturesOutput()->GetNumberOfPoints() > 0)
-    PrintAnalysis(mesher->GetSurfaceFeaturesOutput());
+  // The analysis stands even when meshing failed: report and write it before the error.
+  vtkPolyData* features = mesher->GetSurfaceFeaturesOutput();
+  if (features->GetNumberOfPoints() > 0)
+  {
+    PrintAnalysis(features);
+    if (!args.features.empty())
+    {
+      MessageCollector writerMessages;
+      WriteBinary<vtkXMLPolyDataWriter>(features, args.features, writerMessages);
+    }
+  }
   messages.ThrowIfError();
-
-  if (!args.features.empty())
-    WriteBinary<vtkXMLPolyDataWriter>(mesher->GetSurfaceFeaturesOutput(), args.features, messages);
   if (args.analyzeOnly)
     return 0;
 

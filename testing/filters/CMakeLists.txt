@@ -14,12 +14,13 @@ gtest_discover_tests(TestIsoTetMesher TEST_PREFIX "filters." DISCOVERY_TIMEOUT 1
 # bad input. RunCommand.cmake checks exit code and output together.
 set(run_command "${CMAKE_CURRENT_SOURCE_DIR}/RunCommand.cmake")
 function(isotet_cli_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "EXIT;STDOUT;STDERR" "ARGS")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "EXIT;STDOUT;STDERR;FILE" "ARGS")
   add_test(NAME "cli.${name}" COMMAND ${CMAKE_COMMAND}
     "-DCOMMAND=$<TARGET_FILE:isotet-mesh>;${arg_ARGS}"
     "-DEXPECT_EXIT=${arg_EXIT}"
     "-DEXPECT_STDOUT=${arg_STDOUT}"
     "-DEXPECT_STDERR=${arg_STDERR}"
+    "-DEXPECT_FILE=${arg_FILE}"
     -P "${run_command}")
   set_tests_properties("cli.${name}" PROPERTIES LABELS cli)
 endfunction()
@@ -88,7 +89,12 @@ isotet_cli_test(sizing_field_without_array
   ARGS "${ISOTET_SHARED_DATA_DIR}/part.off" -o "${cli_out}/x.vtu"
     --sizing-field "${CMAKE_CURRENT_SOURCE_DIR}/../data/sizing/uniform-0.05.vtk"
   EXIT 1 STDERR "error: --sizing-field needs --sizing-array")
+# Meshing fails, but the analysis is still reported and written.
 isotet_cli_test(sizing_field_unknown_array
   ARGS "${ISOTET_SHARED_DATA_DIR}/part.off" -o "${cli_out}/x.vtu" --optimizer none --no-perturb
     --sizing-field "${CMAKE_CURRENT_SOURCE_DIR}/../data/sizing/uniform-0.05.vtk" --sizing-array nope
-  EXIT 1 STDERR "error: Meshing failed: Sizing field has no point or cell array named 'nope'")
+    --features "${cli_out}/features-of-failed-run.vtp"
+  EXIT 1
+  STDOUT "^surface: points 175, triangles 346, "
+  STDERR "error: Meshing failed: Sizing field has no point or cell array named 'nope'"
+  FILE "${cli_out}/features-of-failed-run.vtp")

@@ -1,6 +1,9 @@
 # Runs COMMAND and checks its exit code and the regular expressions its stdout and stderr
 # must match. Usage: cmake -DCOMMAND=prog;args -DEXPECT_EXIT=0 [-DEXPECT_STDOUT=re]
-#                          [-DEXPECT_STDERR=re] -P RunCommand.cmake
+#                          [-DEXPECT_STDERR=re] [-DEXPECT_FILE=path] -P RunCommand.cmake
+if(EXPECT_FILE)
+  file(REMOVE "${EXPECT_FILE}")
+endif()
 execute_process(COMMAND ${COMMAND}
   RESULT_VARIABLE exit_code
   OUTPUT_VARIABLE out
@@ -17,4 +20,7 @@ if(EXPECT_STDOUT AND NOT out MATCHES "${EXPECT_STDOUT}")
 endif()
 if(EXPECT_STDERR AND NOT err MATCHES "${EXPECT_STDERR}")
   message(FATAL_ERROR "stderr does not match: ${EXPECT_STDERR}")
+endif()
+if(EXPECT_FILE AND NOT EXISTS "${EXPECT_FILE}")
+  message(FATAL_ERROR "the command did not write ${EXPECT_FILE}")
 endif()
