@@ -26,10 +26,15 @@ function(isotet_cli_test name)
 endfunction()
 
 set(cli_out "${CMAKE_CURRENT_BINARY_DIR}/cli")
+# part.off: from the shared data folder, else the repository's copy (fresh CI clones).
+set(part_off "${part_off}")
+if(NOT EXISTS "${part_off}")
+  set(part_off "${CMAKE_CURRENT_SOURCE_DIR}/../data/part.off")
+endif()
 file(MAKE_DIRECTORY "${cli_out}")
 
 isotet_cli_test(analyze_part
-  ARGS "${ISOTET_SHARED_DATA_DIR}/part.off" --analyze-only --features "${cli_out}/part-features.vtp"
+  ARGS "${part_off}" --analyze-only --features "${cli_out}/part-features.vtp"
   EXIT 0
   STDOUT "^surface: points 175, triangles 346, patches [1-9][0-9]*, creases [1-9][0-9]*, corners [0-9]+, darts [0-9]+, tips 0, cusps 0, components 1, cavities 0, subdomains 1$")
 isotet_cli_test(analyze_vtp_written_by_analysis
@@ -38,7 +43,7 @@ isotet_cli_test(analyze_vtp_written_by_analysis
   STDOUT "^surface: points 175, triangles 346, ")
 set_tests_properties(cli.analyze_vtp_written_by_analysis PROPERTIES DEPENDS cli.analyze_part)
 isotet_cli_test(mesh_part
-  ARGS "${ISOTET_SHARED_DATA_DIR}/part.off" -o "${cli_out}/part.vtu" --quiet --optimizer none --no-perturb
+  ARGS "${part_off}" -o "${cli_out}/part.vtu" --quiet --optimizer none --no-perturb
   EXIT 0
   STDOUT "mesh: vertices [1-9][0-9]*, tets [1-9][0-9]*, min dihedral [0-9.]+, max dihedral [0-9.]+, tets under 10 deg [0-9]+, under 15 deg [0-9]+, seconds [0-9.]+$")
 # The shared bad-input corpus: every file must fail with its expected message. Exceptions:
@@ -69,10 +74,10 @@ isotet_cli_test(missing_file
   ARGS "${cli_out}/does-not-exist.stl" -o "${cli_out}/x.vtu"
   EXIT 1 STDERR "^error: cannot read .*does-not-exist.stl")
 isotet_cli_test(bad_option
-  ARGS "${ISOTET_SHARED_DATA_DIR}/part.off" --size big -o "${cli_out}/x.vtu"
+  ARGS "${part_off}" --size big -o "${cli_out}/x.vtu"
   EXIT 1 STDERR "^error: --size expects a number, got 'big'")
 isotet_cli_test(no_output
-  ARGS "${ISOTET_SHARED_DATA_DIR}/part.off"
+  ARGS "${part_off}"
   EXIT 1 STDERR "^error: no output file")
 isotet_cli_test(help
   ARGS --help
@@ -86,12 +91,12 @@ add_test(NAME cli.sizing_field COMMAND ${CMAKE_COMMAND}
   -P "${CMAKE_CURRENT_SOURCE_DIR}/CompareSizing.cmake")
 set_tests_properties(cli.sizing_field PROPERTIES LABELS cli)
 isotet_cli_test(sizing_field_without_array
-  ARGS "${ISOTET_SHARED_DATA_DIR}/part.off" -o "${cli_out}/x.vtu"
+  ARGS "${part_off}" -o "${cli_out}/x.vtu"
     --sizing-field "${CMAKE_CURRENT_SOURCE_DIR}/../data/sizing/uniform-0.05.vtk"
   EXIT 1 STDERR "error: --sizing-field needs --sizing-array")
 # Meshing fails, but the analysis is still reported and written.
 isotet_cli_test(sizing_field_unknown_array
-  ARGS "${ISOTET_SHARED_DATA_DIR}/part.off" -o "${cli_out}/x.vtu" --optimizer none --no-perturb
+  ARGS "${part_off}" -o "${cli_out}/x.vtu" --optimizer none --no-perturb
     --sizing-field "${CMAKE_CURRENT_SOURCE_DIR}/../data/sizing/uniform-0.05.vtk" --sizing-array nope
     --features "${cli_out}/features-of-failed-run.vtp"
   EXIT 1
