@@ -9,12 +9,6 @@ target_link_libraries(isotet-mesh PRIVATE
   VTK::IOLegacy
   VTK::IOPLY
   VTK::IOXML)
-# The core's file reader (OFF and the other CGAL formats), when the core provides it.
-if(EXISTS "${PROJECT_SOURCE_DIR}/core/include/isotet/SurfaceIO.h")
-  target_compile_definitions(isotet-mesh PRIVATE ISOTET_HAVE_SURFACE_IO)
-else()
-  message(WARNING "isotet/SurfaceIO.h not found: isotet-mesh will not read .off files")
-endif()
 # Installed, it finds the core in lib/ and the filter module beside the plugin.
 file(RELATIVE_PATH isotet_bin_to_lib "/${CMAKE_INSTALL_BINDIR}" "/${CMAKE_INSTALL_LIBDIR}")
 set_target_properties(isotet-mesh PROPERTIES INSTALL_RPATH

@@ -1,11 +1,10 @@
 // isotet-mesh: command-line front end of vtkIsoTetMesher, and the example of using the
 // filter from C++. Reads a surface, meshes it, writes .vtu (inline binary, which Debian's
 // ParaView 5.11 reads; appended data it cannot).
+#include "IsoTetSurfaceConversion.h"
 #include "vtkIsoTetMesher.h"
 
-#ifdef ISOTET_HAVE_SURFACE_IO
 #include "isotet/SurfaceIO.h"
-#endif
 
 #include "vtkAbstractPolyDataReader.h"
 #include "vtkCallbackCommand.h"
@@ -47,9 +46,14 @@ namespace
 const char* const Usage =
   "usage: isotet-mesh INPUT -o OUTPUT.vtu [--size L] [--approx E] [--facet-ratio S]\n"
   "         [--tet-ratio S] [--feature-angle DEG] [--optimizer nodt|lloyd|none]\n"
-  "         [--no-perturb] [--topology] [--manifold] [--seed N] [--max-vertices N]\n"
+  "         [--perturb|--no-perturb] [--topology] [--manifold] [--seed N] [--max-vertices N]\n"
   "         [--analyze-only] [--features OUT.vtp] [--quiet]\n"
   "         [--sizing-field FIELD --sizing-array NAME [--approx-array NAME]]\n"
+  "         [--no-timings]\n"
+  "This release refines only: --optimizer none is the default, nodt and lloyd report\n"
+  "'not implemented yet', and so does --perturb.\n"
+  "--no-timings leaves the Seconds* arrays out of OUTPUT, which is then bit-identical\n"
+  "for the same input, options and seed.\n"
   "INPUT: .off .stl .obj .ply .vtp .vtk (polygonal surface; lines tag sharp edges)\n"
   "FIELD: any VTK dataset (.vti .vtu .vtp .vts .vtr .vtk) whose point or cell arrays give\n"
   "       the local maximum edge length (--sizing-array) and approximation error\n";
@@ -67,8 +71,10 @@ struct Arguments
   double facetRatio = 2;
   double tetRatio = 2;
   double featureAngle = 60;
-  int optimizer = vtkIsoTetMesher::OPTIMIZER_NATURAL_ODT;
-  bool perturb = true;
+  // Refinement only until NODT and sliver perturbation land in the core.
+  int optimizer = vtkIsoTetMesher::OPTIMIZER_NONE;
+  bool perturb = false;
+  bool timings = true;
   bool topology = false;
   bool manifold = false;
   int seed = 0;
@@ -143,6 +149,10 @@ Arguments ParseArguments(int argc, char* argv[])
     }
     else if (word == "--no-perturb")
       args.perturb = false;
+    else if (word == "--perturb")
+      args.perturb = true;
+    else if (word == "--no-timings")
+      args.timings = false;
     else if (word == "--topology")
       args.topology = true;
     else if (word == "--manifold")
@@ -246,57 +256,6 @@ bool FileExists(const std::string& path)
   return file != nullptr;
 }
 
-#ifdef ISOTET_HAVE_SURFACE_IO
-/// The core's reader result as polydata: triangles, sharp edges as lines, user feature
-/// vertices as the point array FeatureVertex and patch ids as the cell array PatchId.
-vtkSmartPointer<vtkPolyData> PolyDataFromSurfaceInput(const isotet::SurfaceInput& surface)
-{
-  auto polyData = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  for (const auto& p : surface.points)
-    points->InsertNextPoint(p.data());
-  polyData->SetPoints(points);
-  vtkNew<vtkCellArray> polys;
-  for (const auto& face : surface.faces)
-  {
-    polys->InsertNextCell(static_cast<int>(face.size()));
-    for (int v : face)
-      polys->InsertCellPoint(v);
-  }
-  vtkNew<vtkCellArray> lines;
-  for (const auto& edge : surface.sharpEdges)
-  {
-    const vtkIdType ids[2] = { edge[0], edge[1] };
-    lines->InsertNextCell(2, ids);
-  }
-  polyData->SetPolys(polys);
-  polyData->SetLines(lines);
-  if (!surface.userFeatureVertices.empty())
-  {
-    vtkNew<vtkIntArray> flags;
-    flags->SetName("FeatureVertex");
-    flags->SetNumberOfTuples(points->GetNumberOfPoints());
-    flags->FillValue(0);
-    for (int v : surface.userFeatureVertices)
-      flags->SetValue(v, 1);
-    polyData->GetPointData()->AddArray(flags);
-  }
-  if (!surface.patchIds.empty())
-  {
-    // Cell ids run over lines first, then polygons.
-    vtkNew<vtkIntArray> patches;
-    patches->SetName("PatchId");
-    patches->SetNumberOfTuples(polyData->GetNumberOfCells());
-    patches->FillValue(-1);
-    const vtkIdType firstPoly = lines->GetNumberOfCells();
-    for (size_t i = 0; i < surface.patchIds.size(); ++i)
-      patches->SetValue(firstPoly + static_cast<vtkIdType>(i), surface.patchIds[i]);
-    polyData->GetCellData()->AddArray(patches);
-  }
-  return polyData;
-}
-#endif
 
 vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path, MessageCollector& messages)
 {
@@ -305,12 +264,8 @@ vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path, MessageCollect
   const std::string ext = Extension(path);
   if (ext == "off")
   {
-#ifdef ISOTET_HAVE_SURFACE_IO
-    return PolyDataFromSurfaceInput(isotet::readSurfaceFile(path));
-#else
-    throw std::runtime_error(
-      "cannot read " + path + ": this build has no OFF reader (isotet/SurfaceIO.h)");
-#endif
+    // VTK 9.2 has no OFF reader: the core's (CGAL IO) reads it.
+    return isotet_vtk::PolyDataFromSurfaceInput(isotet::readSurfaceFile(path));
   }
   vtkSmartPointer<vtkAlgorithm> reader;
   if (ext == "stl")
@@ -438,6 +393,17 @@ void PrintMeshSummary(vtkUnstructuredGrid* mesh, double seconds)
   std::fflush(stdout);
 }
 
+/// Drops the field arrays holding seconds, the only part of a run that varies.
+void RemoveTimings(vtkFieldData* fields)
+{
+  for (int i = fields->GetNumberOfArrays() - 1; i >= 0; --i)
+  {
+    const char* name = fields->GetArrayName(i);
+    if (name && std::string(name).rfind("Seconds", 0) == 0)
+      fields->RemoveArray(i);
+  }
+}
+
 template <typename Writer, typename Data>
 void WriteBinary(Data* data, const std::string& path, MessageCollector& messages)
 {
@@ -514,6 +480,8 @@ int Run(int argc, char* argv[])
   if (mesh->GetNumberOfCells() == 0)
     throw std::runtime_error("the mesher produced no tetrahedra");
   PrintMeshSummary(mesh, seconds);
+  if (!args.timings)
+    RemoveTimings(mesh->GetFieldData());
   WriteBinary<vtkXMLUnstructuredGridWriter>(mesh, args.output, messages);
   return 0;
 }

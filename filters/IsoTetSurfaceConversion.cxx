@@ -2,6 +2,9 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkPointData.h"
+#include "vtkIntArray.h"
+#include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkIdList.h"
 #include "vtkNew.h"
@@ -149,6 +152,54 @@ isotet::SurfaceInput SurfaceInputFromPolyData(vtkPolyData* surface,
     }
   }
   return input;
+}
+
+vtkSmartPointer<vtkPolyData> PolyDataFromSurfaceInput(const isotet::SurfaceInput& surface)
+{
+  auto polyData = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (const auto& p : surface.points)
+    points->InsertNextPoint(p.data());
+  polyData->SetPoints(points);
+  vtkNew<vtkCellArray> polys;
+  for (const auto& face : surface.faces)
+  {
+    polys->InsertNextCell(static_cast<int>(face.size()));
+    for (int v : face)
+      polys->InsertCellPoint(v);
+  }
+  vtkNew<vtkCellArray> lines;
+  for (const auto& edge : surface.sharpEdges)
+  {
+    const vtkIdType ids[2] = { edge[0], edge[1] };
+    lines->InsertNextCell(2, ids);
+  }
+  polyData->SetPolys(polys);
+  polyData->SetLines(lines);
+  if (!surface.userFeatureVertices.empty())
+  {
+    vtkNew<vtkIntArray> flags;
+    flags->SetName("FeatureVertex");
+    flags->SetNumberOfTuples(points->GetNumberOfPoints());
+    flags->FillValue(0);
+    for (int v : surface.userFeatureVertices)
+      flags->SetValue(v, 1);
+    polyData->GetPointData()->AddArray(flags);
+  }
+  if (!surface.patchIds.empty())
+  {
+    // Cell ids run over lines first, then polygons.
+    vtkNew<vtkIntArray> patches;
+    patches->SetName("PatchId");
+    patches->SetNumberOfTuples(polyData->GetNumberOfCells());
+    patches->FillValue(-1);
+    const vtkIdType firstPoly = lines->GetNumberOfCells();
+    for (size_t i = 0; i < surface.patchIds.size(); ++i)
+      patches->SetValue(firstPoly + static_cast<vtkIdType>(i), surface.patchIds[i]);
+    polyData->GetCellData()->AddArray(patches);
+  }
+  return polyData;
 }
 
 } // namespace isotet_vtk

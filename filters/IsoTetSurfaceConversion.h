@@ -4,6 +4,7 @@
 
 #include "isotet/InputComplex.h"
 
+#include "vtkSmartPointer.h"
 #include "vtkType.h"
 
 class vtkDataArray;
@@ -29,6 +30,12 @@ struct SurfaceConversionReport
 isotet::SurfaceInput SurfaceInputFromPolyData(vtkPolyData* surface,
   vtkDataArray* featureVertexFlags, vtkDataArray* patchIds, double featureAngleDegrees,
   SurfaceConversionReport& report);
+
+/// The inverse, for surfaces read by the core (OFF, ...): triangles as polygons, sharp
+/// edges as lines, user feature vertices as the point array "FeatureVertex" (1 = tip or
+/// cusp) and patch ids as the cell array "PatchId". Indices are copied unchecked: the
+/// filter's validation reports bad ones.
+vtkSmartPointer<vtkPolyData> PolyDataFromSurfaceInput(const isotet::SurfaceInput& surface);
 
 } // namespace isotet_vtk
 

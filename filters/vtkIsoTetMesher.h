@@ -198,8 +198,10 @@ protected:
   int MaxVertices = 1000000;
   int MaxRounds = 10000;
   int Seed = 0;
-  int Optimizer = OPTIMIZER_NATURAL_ODT;
-  bool PerturbSlivers = true;
+  // Refinement only until NODT and sliver perturbation land in the core, which
+  // reports "not implemented yet" for them.
+  int Optimizer = OPTIMIZER_NONE;
+  bool PerturbSlivers = false;
   bool GenerateMesh = true;
   char* SizingArrayName = nullptr;
   char* ApproximationArrayName = nullptr;

@@ -181,7 +181,7 @@
       </StringVectorProperty>
 
       <IntVectorProperty name="Optimizer" command="SetOptimizer" number_of_elements="1"
-        default_values="1">
+        default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="None" />
           <Entry value="1" text="Natural ODT" />
@@ -190,12 +190,13 @@
         <Documentation>
           Vertex optimization interleaved with refinement. Natural ODT (the paper's) moves
           vertices to improve tetrahedra and boundary facets; Lloyd moves them to the
-          centroids of their Voronoi cells; None refines only.
+          centroids of their Voronoi cells; None refines only. This release refines only:
+          Natural ODT and Lloyd report "not implemented yet".
         </Documentation>
       </IntVectorProperty>
 
       <IntVectorProperty name="PerturbSlivers" label="Perturb Slivers"
-        command="SetPerturbSlivers" number_of_elements="1" default_values="1">
+        command="SetPerturbSlivers" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />
         <Documentation>
           After refinement, move vertices of slivers (flat tetrahedra) along the circumradius

@@ -46,9 +46,8 @@ isotet_cli_test(mesh_part
   ARGS "${part_off}" -o "${cli_out}/part.vtu" --quiet --optimizer none --no-perturb
   EXIT 0
   STDOUT "mesh: vertices [1-9][0-9]*, tets [1-9][0-9]*, min dihedral [0-9.]+, max dihedral [0-9.]+, tets under 10 deg [0-9]+, under 15 deg [0-9]+, seconds [0-9.]+$")
-# The shared bad-input corpus: every file must fail with its expected message. Exceptions:
-# quads.off, whose polygons the filter triangulates (with a warning) instead, and the
-# legacy .vtk files with inf / nan coordinates, which VTK's reader already rejects.
+# The shared bad-input corpus: every file must fail with its expected message. Exception:
+# quads.off, whose polygons the filter triangulates (with a warning) instead.
 set(bad_dir "${CMAKE_CURRENT_SOURCE_DIR}/../data/bad")
 file(STRINGS "${bad_dir}/expected.txt" bad_cases REGEX "^[^#]")
 foreach(bad_case IN LISTS bad_cases)
@@ -57,9 +56,6 @@ foreach(bad_case IN LISTS bad_cases)
   set(bad_text "${CMAKE_MATCH_2}")
   if(bad_file STREQUAL "quads.off")
     continue()
-  endif()
-  if(bad_file MATCHES "^(inf|nan)\\.vtk$")
-    set(bad_text "cannot read")
   endif()
   isotet_cli_test("bad.${bad_file}"
     ARGS "${bad_dir}/${bad_file}" --analyze-only

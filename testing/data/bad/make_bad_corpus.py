@@ -20,9 +20,24 @@ def off(name, verts, faces, raw_header=None):
             f.write(f"{len(face)} " + " ".join(str(i) for i in face) + "\n")
 
 
+def legacy_vtk_binary(name, verts, faces):
+    """Binary legacy VTK polydata (big-endian): the one text-free way to store NaN and
+    infinity that VTK's reader passes through, so they reach IsoTet's own validation."""
+    import struct
+    with open(name, "wb") as f:
+        f.write(f"# vtk DataFile Version 3.0\n{name}\nBINARY\nDATASET POLYDATA\n".encode())
+        f.write(f"POINTS {len(verts)} double\n".encode())
+        for v in verts:
+            f.write(struct.pack(">3d", *(float(c) for c in v)))
+        f.write(f"\nPOLYGONS {len(faces)} {sum(len(t) + 1 for t in faces)}\n".encode())
+        for t in faces:
+            f.write(struct.pack(f">{len(t) + 1}i", len(t), *t))
+        f.write(b"\n")
+
+
 def legacy_vtk(name, verts, faces, lines=()):
-    """ASCII legacy VTK polydata: VTK's reader passes NaN and bad indices through, so
-    these reach IsoTet's own validation (CGAL's OFF reader refuses them itself)."""
+    """ASCII legacy VTK polydata: VTK's reader passes bad indices through, so they reach
+    IsoTet's own validation (CGAL's OFF reader refuses them itself)."""
     with open(name, "w") as f:
         f.write(f"# vtk DataFile Version 3.0\n{name}\nASCII\nDATASET POLYDATA\n")
         f.write(f"POINTS {len(verts)} double\n")
@@ -88,14 +103,14 @@ def main():
     nan[3] = ("nan", -1, 0)
     off("nan.off", nan, OCTA_F)
     expected["nan.off"] = "cannot read"
-    legacy_vtk("nan.vtk", nan, OCTA_F)
+    legacy_vtk_binary("nan.vtk", nan, OCTA_F)
     expected["nan.vtk"] = "non-finite coordinate"
 
     inf = list(OCTA_V)
     inf[2] = (0, "inf", 0)
     off("inf.off", inf, OCTA_F)
     expected["inf.off"] = "cannot read"
-    legacy_vtk("inf.vtk", inf, OCTA_F)
+    legacy_vtk_binary("inf.vtk", inf, OCTA_F)
     expected["inf.vtk"] = "non-finite coordinate"
 
     off("index_out_of_range.off", OCTA_V, OCTA_F[:7] + [(0, 3, 42)])
