@@ -39,6 +39,21 @@ if(ISOTET_PVBATCH AND MPIEXEC_EXECUTABLE)
     FAIL_REGULAR_EXPRESSION "${fail_on_errors}")
 endif()
 
+# Client-server: pvserver on loopback at a free port, the plugin loaded on the server from
+# a pvpython client, the mesh fetched back. The driver always kills the server.
+find_program(ISOTET_PVSERVER NAMES pvserver HINTS "${ParaView_PREFIX_PATH}/bin"
+  DOC "pvserver used by the client-server test")
+if(ISOTET_PVSERVER)
+  add_test(NAME python.client_server
+    COMMAND "${ISOTET_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestIsoTetClientServer.py"
+      "${ISOTET_PVSERVER}" "${ISOTET_PVPYTHON}" "${ISOTET_PLUGIN_FILE}")
+  set_tests_properties(python.client_server PROPERTIES
+    LABELS "python;client-server"
+    TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "IsoTet client-server test passed"
+    FAIL_REGULAR_EXPRESSION "${fail_on_errors}")
+endif()
+
 # The GUI: panel built from the XML, meshing and rendering, under a virtual X server.
 find_program(ISOTET_PARAVIEW NAMES paraview HINTS "${ParaView_PREFIX_PATH}/bin"
   DOC "paraview GUI used by the GUI test")
