@@ -32,10 +32,40 @@ include(CTest)
 
 add_subdirectory(core)
 
+# Where the CMake package (IsoTetConfig.cmake and the exported targets) is installed.
+set(ISOTET_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/IsoTet")
+
 if(NOT ISOTET_CORE_ONLY)
   find_package(ParaView REQUIRED)
   include(cmake/IsoTetParaView.cmake)
 endif()
+
+# CMake package for C++ users: find_package(IsoTet) gives IsoTet::Core and, unless built
+# with ISOTET_CORE_ONLY, IsoTet::Filters with the VTK modules it needs.
+install(EXPORT IsoTetTargets
+  NAMESPACE IsoTet::
+  FILE IsoTetCore-targets.cmake
+  DESTINATION "${ISOTET_INSTALL_CMAKEDIR}")
+# The build tree's export of IsoTet::Filters refers to the core: export it there too.
+export(EXPORT IsoTetTargets
+  NAMESPACE IsoTet::
+  FILE "${CMAKE_BINARY_DIR}/${ISOTET_INSTALL_CMAKEDIR}/IsoTetCore-targets.cmake")
+if(ISOTET_CORE_ONLY)
+  set(ISOTET_PACKAGE_WITH_VTK OFF)
+else()
+  set(ISOTET_PACKAGE_WITH_VTK ON)
+endif()
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/IsoTetConfig.cmake.in
+  "${CMAKE_CURRENT_BINARY_DIR}/IsoTetConfig.cmake"
+  INSTALL_DESTINATION "${ISOTET_INSTALL_CMAKEDIR}"
+  PATH_VARS CMAKE_INSTALL_INCLUDEDIR)
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/IsoTetConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES
+  "${CMAKE_CURRENT_BINARY_DIR}/IsoTetConfig.cmake"
+  "${CMAKE_CURRENT_BINARY_DIR}/IsoTetConfigVersion.cmake"
+  DESTINATION "${ISOTET_INSTALL_CMAKEDIR}")
 
 if(BUILD_TESTING)
   add_subdirectory(testing)

@@ -15,6 +15,8 @@ target_link_libraries(IsoTetCore PRIVATE CGAL::CGAL Eigen3::Eigen)
 set_target_properties(IsoTetCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(IsoTetCore PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 
+# Exported as IsoTet::Core, the name the build tree uses (alias above).
+set_target_properties(IsoTetCore PROPERTIES EXPORT_NAME Core)
 install(TARGETS IsoTetCore EXPORT IsoTetTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
