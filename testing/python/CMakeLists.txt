@@ -39,6 +39,17 @@ if(ISOTET_PVBATCH AND MPIEXEC_EXECUTABLE)
     FAIL_REGULAR_EXPRESSION "${fail_on_errors}")
 endif()
 
+# The user example: example_mesh_surface.py on an STL sphere; the .vtu it writes must read
+# back with the counts it printed.
+add_test(NAME python.example_mesh_surface
+  COMMAND "${ISOTET_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestExampleMeshSurface.py"
+    "${ISOTET_PVPYTHON}" "${ISOTET_PLUGIN_FILE}" "${CMAKE_CURRENT_BINARY_DIR}/example_mesh_surface")
+set_tests_properties(python.example_mesh_surface PROPERTIES
+  LABELS python
+  TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "IsoTet example: .* reads back with [1-9][0-9]* tets"
+  FAIL_REGULAR_EXPRESSION "${fail_on_errors}")
+
 # Client-server: pvserver on loopback at a free port, the plugin loaded on the server from
 # a pvpython client, the mesh fetched back. The driver always kills the server.
 find_program(ISOTET_PVSERVER NAMES pvserver HINTS "${ParaView_PREFIX_PATH}/bin"

@@ -1,0 +1,88 @@
+"""Mesh a closed surface file with the IsoTet plugin and save the tetrahedra.
+
+usage:
+  pvpython example_mesh_surface.py SURFACE OUTPUT.vtu [--plugin IsoTet.so]
+           [--max-edge-length L] [--approximation-error E] [--feature-angle DEG]
+
+SURFACE is any surface ParaView reads: .stl, .vtp, .vtk (legacy), .ply, .obj (ParaView 5.11
+has no .off reader: convert with isotet-mesh or another tool). Lengths are in the
+surface's units; 0 or omitted means automatic (a fraction of the bounding box).
+The plugin is found from --plugin, else from $ISOTET_PLUGIN.
+
+The .vtu is written inline binary: Debian 12's ParaView 5.11 cannot read the XML writer's
+default appended data back.
+"""
+import argparse
+import os
+import sys
+
+from paraview.simple import *  # noqa: F401,F403 (pvpython idiom)
+from paraview import servermanager
+
+
+def parse_arguments():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("surface", help="closed triangle surface (.stl, .vtp, .vtk, ...)")
+    parser.add_argument("output", help="tetrahedral mesh to write (.vtu)")
+    parser.add_argument("--plugin", default=os.environ.get("ISOTET_PLUGIN"),
+                        help="path to IsoTet.so (default: $ISOTET_PLUGIN)")
+    parser.add_argument("--max-edge-length", type=float, default=0.0)
+    parser.add_argument("--approximation-error", type=float, default=0.0)
+    parser.add_argument("--feature-angle", type=float, default=60.0)
+    arguments = parser.parse_args()
+    if not arguments.plugin:
+        parser.error("give --plugin PATH/TO/IsoTet.so or set ISOTET_PLUGIN")
+    return arguments
+
+
+def read_surface(path):
+    reader = OpenDataFile(path)
+    if reader is None:
+        sys.exit("ParaView has no reader for %s" % path)
+    reader.UpdatePipeline()
+    # Legacy .vtk and other readers may give a non-polygonal dataset: take its surface.
+    if reader.GetDataInformation().GetDataSetTypeAsString() != "vtkPolyData":
+        return ExtractSurface(Input=reader)
+    return reader
+
+
+def print_quality_summary(mesh):
+    cells = mesh.GetCellData()
+    angles = cells.GetArray("MinDihedralAngle")
+    count = mesh.GetNumberOfCells()
+    print("tetrahedra: %d, vertices: %d" % (count, mesh.GetNumberOfPoints()))
+    if angles is not None and count > 0:
+        values = [angles.GetValue(i) for i in range(count)]
+        largest = cells.GetArray("MaxDihedralAngle").GetRange()[1]
+        print("dihedral angles: min %.2f, max %.2f degrees" % (min(values), largest))
+        for bound in (5, 10, 15):
+            print("  tets with a dihedral under %2d degrees: %d"
+                  % (bound, sum(1 for v in values if v < bound)))
+    fields = mesh.GetFieldData()
+    print("run statistics:")
+    for i in range(fields.GetNumberOfArrays()):
+        array = fields.GetAbstractArray(i)
+        print("  %s: %s" % (array.GetName(), array.GetVariantValue(0).ToString()))
+
+
+arguments = parse_arguments()
+LoadPlugin(arguments.plugin, remote=False, ns=globals())
+
+surface = read_surface(arguments.surface)
+mesher = IsotropicTetMesher(Input=surface)
+mesher.MaxEdgeLength = arguments.max_edge_length
+mesher.ApproximationError = arguments.approximation_error
+mesher.FeatureAngle = arguments.feature_angle
+mesher.FacetShapeBound = 2.0
+mesher.TetShapeBound = 2.0
+# The optimizer and the sliver perturbation are not implemented by the core yet.
+mesher.Optimizer = "None"
+mesher.PerturbSlivers = 0
+mesher.UpdatePipeline()
+
+mesh = servermanager.Fetch(mesher, idx=0)
+if mesh.GetNumberOfCells() == 0:
+    sys.exit("meshing %s gave no tetrahedra (see the messages above)" % arguments.surface)
+SaveData(arguments.output, proxy=OutputPort(mesher, 0), DataMode="Binary")
+print("wrote %s" % arguments.output)
+print_quality_summary(mesh)
