@@ -3,6 +3,7 @@
 usage:
   pvpython example_mesh_surface.py SURFACE OUTPUT.vtu [--plugin IsoTet.so]
            [--max-edge-length L] [--approximation-error E] [--feature-angle DEG]
+  mpiexec -n 3 pvbatch example_mesh_surface.py SURFACE OUTPUT.vtu ...
 
 SURFACE is any surface ParaView reads: .stl, .vtp, .vtk (legacy), .ply, .obj (ParaView 5.11
 has no .off reader: convert with isotet-mesh or another tool). Lengths are in the
@@ -18,6 +19,7 @@ import sys
 
 from paraview.simple import *  # noqa: F401,F403 (pvpython idiom)
 from paraview import servermanager
+from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
 
 
 def parse_arguments():
@@ -83,6 +85,14 @@ mesher.UpdatePipeline()
 mesh = servermanager.Fetch(mesher, idx=0)
 if mesh.GetNumberOfCells() == 0:
     sys.exit("meshing %s gave no tetrahedra (see the messages above)" % arguments.surface)
-SaveData(arguments.output, proxy=OutputPort(mesher, 0), DataMode="Binary")
+# Written from the fetched copy with VTK's writer: the same code works in pvpython, against
+# a pvserver (the file lands on this machine) and under pvbatch with MPI, where
+# ParaView's SaveData only offers the partitioned .pvtu.
+writer = vtkXMLUnstructuredGridWriter()
+writer.SetFileName(arguments.output)
+writer.SetInputData(mesh)
+writer.SetDataModeToBinary()
+if writer.Write() != 1:
+    sys.exit("could not write %s" % arguments.output)
 print("wrote %s" % arguments.output)
 print_quality_summary(mesh)
