@@ -113,11 +113,12 @@ public:
   }
 
 private:
-  SteinerCandidate candidate(double s, const Point& p, VertexKind kind, int index, CellHandle hint)
+  SteinerCandidate candidate(double s, const Point& p, VertexKind kind, int index, CellHandle hint, VertexHandle onBall)
   {
     SteinerCandidate c;
     c.score = s;
     c.point = p;
+    c.radius = std::sqrt(CGAL::squared_distance(p, onBall->point()));
     c.kind = kind;
     c.index = index;
     c.hint = hint;
@@ -142,7 +143,7 @@ private:
     {
       const double s = edgeBadness(e);
       if (s > 1)
-        Result.edges.push_back(candidate(s, e.creasePoint, VertexKind::Crease, e.crease, e.a->cell()));
+        Result.edges.push_back(candidate(s, e.creasePoint, VertexKind::Crease, e.crease, e.a->cell(), e.a));
     }
   }
 
@@ -171,7 +172,7 @@ private:
       if (Criteria.manifoldBoundary && !Rdt.separatesSubdomains(f.first, f.second))
         s = std::max(s, score::SideConsistency);
       if (s > 1)
-        Result.facets.push_back(candidate(s, r.surfacePoint, VertexKind::Surface, r.patch, f.first));
+        Result.facets.push_back(candidate(s, r.surfacePoint, VertexKind::Surface, r.patch, f.first, v[0]));
     }
   }
 
@@ -202,15 +203,14 @@ private:
       {
         const FacetRecord& r = RestrictedDelaunay::facet(worst->facet.first, worst->facet.second);
         Result.facets.push_back(candidate(score::DiskCondition, r.surfacePoint, VertexKind::Surface, r.patch,
-                                          worst->facet.first));
+                                          worst->facet.first, worst->vertices[0]));
       }
     }
   }
 
-  /// Crease vertices: exactly two incident restricted edges (a 1-disk). Feature
-  /// vertices are exempt. The repair point is the crease point of the incident edge with
-  /// the largest error, looking at every incident edge when the crease edges miss one
-  /// (the crease then leaves through the Voronoi cell of an off-crease vertex).
+  /// Crease vertices: exactly two incident restricted edges (a 1-disk); feature
+  /// vertices are exempt. The repair point is the crease point of the incident
+  /// restricted edge with the largest approximation error.
   void checkCreaseDisks()
   {
     std::map<int, std::vector<const EdgeRecord*>> incident;
@@ -218,44 +218,23 @@ private:
       for (VertexHandle v : {e.a, e.b})
         if (v->info().kind == VertexKind::Crease)
           incident[v->info().id].push_back(&e);
-    const Delaunay& tr = Rdt.triangulation();
-    for (auto v = tr.finite_vertices_begin(); v != tr.finite_vertices_end(); ++v)
+    for (const auto& [id, edges] : incident)
     {
-      if (v->info().kind != VertexKind::Crease)
+      if (edges.size() == 2)
         continue;
-      const auto it = incident.find(v->info().id);
-      const size_t count = it == incident.end() ? 0 : it->second.size();
-      if (count == 2)
-        continue;
-      std::vector<EdgeRecord> options;
-      if (count > 2)
-        for (const EdgeRecord* e : it->second)
-          options.push_back(*e);
-      else
-      {
-        std::vector<Edge> edges;
-        tr.finite_incident_edges(v, std::back_inserter(edges));
-        for (const Edge& e : edges)
-        {
-          EdgeRecord r;
-          if (Rdt.dualCreaseHit(e, r))
-            options.push_back(r);
-        }
-      }
       const EdgeRecord* worst = nullptr;
       double worstError = -1;
-      for (const EdgeRecord& e : options)
+      for (const EdgeRecord* e : edges)
       {
-        const double error = distance(0.5 * (toVec(e.a->point()) + toVec(e.b->point())), toVec(e.creasePoint));
+        const double error = distance(0.5 * (toVec(e->a->point()) + toVec(e->b->point())), toVec(e->creasePoint));
         if (error > worstError)
         {
           worstError = error;
-          worst = &e;
+          worst = e;
         }
       }
-      if (worst)
-        Result.edges.push_back(candidate(score::DiskCondition, worst->creasePoint, VertexKind::Crease, worst->crease,
-                                         v->cell()));
+      Result.edges.push_back(candidate(score::DiskCondition, worst->creasePoint, VertexKind::Crease, worst->crease,
+                                       worst->a->cell(), worst->a));
     }
   }
 

@@ -28,6 +28,7 @@ struct SteinerCandidate
   Point point;
   VertexKind kind = VertexKind::Interior; ///< where the point lies: crease, surface, interior
   int index = -1;                         ///< its crease or patch
+  double radius = 0;                      ///< radius of the primitive's empty (restricted Delaunay) ball
   CellHandle hint;                        ///< a cell near the point, to start locating
   int order = 0;                          ///< generation order: deterministic tie break
 };

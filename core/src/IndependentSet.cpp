@@ -7,6 +7,8 @@
 #include <CGAL/spatial_sort.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace isotet::detail {
 
@@ -27,7 +29,7 @@ bool SteinerPlacement::conflicts(const Point& p, CellHandle hint, std::vector<Ce
 }
 
 const FacetRecord* SteinerPlacement::encroachedFacet(const Point& p, const std::vector<CellHandle>& cells,
-                                                     CellHandle& on) const
+                                                     CellHandle& on, int& index) const
 {
   const FacetRecord* best = nullptr;
   double bestRadius2 = -1;
@@ -43,6 +45,7 @@ const FacetRecord* SteinerPlacement::encroachedFacet(const Point& p, const std::
         bestRadius2 = radius2;
         best = &r;
         on = c;
+        index = i;
       }
     }
   return best;
@@ -60,8 +63,6 @@ const EdgeRecord* SteinerPlacement::encroachedEdge(const Point& p, const std::ve
     for (int i = 0; i < 4; ++i)
       for (int j = i + 1; j < 4; ++j)
       {
-        if (!isOnCreaseOrFeature(c->vertex(i)) || !isOnCreaseOrFeature(c->vertex(j)))
-          continue;
         const EdgeRecord* e = Rdt.restrictedEdge(c->vertex(i), c->vertex(j));
         if (!e)
           continue;
@@ -76,6 +77,17 @@ const EdgeRecord* SteinerPlacement::encroachedEdge(const Point& p, const std::ve
   return best;
 }
 
+bool SteinerPlacement::clearOfVertices(const SteinerCandidate& c, const std::vector<CellHandle>& cells) const
+{
+  // The point's nearest vertex is a vertex of a cell in conflict with it.
+  double nearest2 = std::numeric_limits<double>::infinity();
+  for (CellHandle cell : cells)
+    for (int i = 0; i < 4; ++i)
+      if (!Rdt.triangulation().is_infinite(cell->vertex(i)))
+        nearest2 = std::min(nearest2, CGAL::squared_distance(c.point, cell->vertex(i)->point()));
+  return nearest2 >= 0.25 * c.radius * c.radius;
+}
+
 bool SteinerPlacement::place(SteinerCandidate& c, std::vector<CellHandle>& region) const
 {
   std::vector<CellHandle> cells;
@@ -84,12 +96,14 @@ bool SteinerPlacement::place(SteinerCandidate& c, std::vector<CellHandle>& regio
   if (c.kind == VertexKind::Interior)
   {
     CellHandle on;
-    if (const FacetRecord* f = encroachedFacet(c.point, cells, on))
+    int facetIndex = 0;
+    if (const FacetRecord* f = encroachedFacet(c.point, cells, on, facetIndex))
     {
       c.point = f->surfacePoint;
       c.kind = VertexKind::Surface;
       c.index = f->patch;
       c.hint = on;
+      c.radius = std::sqrt(CGAL::squared_distance(f->surfacePoint, on->vertex((facetIndex + 1) & 3)->point()));
       if (!conflicts(c.point, c.hint, cells))
         return false;
     }
@@ -102,10 +116,13 @@ bool SteinerPlacement::place(SteinerCandidate& c, std::vector<CellHandle>& regio
       c.kind = VertexKind::Crease;
       c.index = e->crease;
       c.hint = e->a->cell();
+      c.radius = std::sqrt(CGAL::squared_distance(e->creasePoint, e->a->point()));
       if (!conflicts(c.point, c.hint, cells))
         return false;
     }
   }
+  if (!clearOfVertices(c, cells))
+    return false;
   region = cells;
   for (CellHandle cell : cells)
     for (int i = 0; i < 4; ++i)
@@ -173,6 +190,7 @@ void IndependentSetBuilder::addTetsByMultipleChoice(const std::vector<BadTet>& t
       Choice ch;
       ch.candidate.score = tet.score;
       ch.candidate.point = tet.cell->info().circumcenter;
+      ch.candidate.radius = std::sqrt(CGAL::squared_distance(ch.candidate.point, tet.cell->vertex(0)->point()));
       ch.candidate.kind = VertexKind::Interior;
       ch.candidate.hint = tet.cell;
       ch.candidate.order = order++;

@@ -35,12 +35,19 @@ public:
 
   /// Applies the encroachment rules to `c` (updating its point, kind and index) and
   /// returns its conflict region: the cells in conflict plus their facet neighbours.
-  /// False when the point cannot be inserted (it is already a vertex).
+  /// False when the point cannot be inserted (it is already a vertex, or far nearer to
+  /// one than its ball's radius).
   bool place(SteinerCandidate& c, std::vector<CellHandle>& region) const;
 
 private:
   bool conflicts(const Point& p, CellHandle hint, std::vector<CellHandle>& cells) const;
-  const FacetRecord* encroachedFacet(const Point& p, const std::vector<CellHandle>& cells, CellHandle& on) const;
+  const FacetRecord* encroachedFacet(const Point& p, const std::vector<CellHandle>& cells, CellHandle& on,
+                                     int& index) const;
+  /// A Steiner point on its primitive's dual is the centre of an empty ball through the
+  /// primitive's vertices: no vertex is nearer than the ball's radius. A much nearer
+  /// vertex means the point is not on the dual (a grazing, numerically doubtful
+  /// intersection); inserting it would start a cascade of ever smaller elements.
+  bool clearOfVertices(const SteinerCandidate& c, const std::vector<CellHandle>& cells) const;
   const EdgeRecord* encroachedEdge(const Point& p, const std::vector<CellHandle>& cells) const;
 
   const RestrictedDelaunay& Rdt;

@@ -36,16 +36,10 @@ void seedTriangulation(Delaunay& tr, const InputComplex& complex, int& nextId)
   std::vector<InitialSample> samples = farCorners(complex);
   const auto onComplex = complexSamples(complex);
   samples.insert(samples.end(), onComplex.begin(), onComplex.end());
-  std::vector<std::pair<Point, VertexInfo>> points;
+  std::vector<SteinerInsertion> points;
   for (const InitialSample& s : samples)
-  {
-    VertexInfo info;
-    info.kind = s.kind;
-    info.index = s.index;
-    info.id = nextId++;
-    points.emplace_back(toPoint(s.point), info);
-  }
-  tr.insert(points.begin(), points.end());
+    points.push_back({toPoint(s.point), s.kind, s.index});
+  insertBatch(tr, points, nextId);
 }
 
 enum class Stop
@@ -253,7 +247,7 @@ TetMesh generateMesh(const InputComplex& complex, const Criteria& criteria, cons
   int nextId = 0;
   seedTriangulation(tr, complex, nextId);
   stats.initialVertices = static_cast<int>(tr.number_of_vertices()) - 8;
-  RestrictedDelaunay rdt(tr, oracle);
+  RestrictedDelaunay rdt(tr, oracle, complex);
   RefinementLoop loop(tr, rdt, membership, options, monitor, stats, nextId);
 
   // Paper 2.3: a first refinement with every criterion relaxed by a factor two.

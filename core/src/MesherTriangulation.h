@@ -10,10 +10,10 @@
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Delaunay_triangulation_cell_base_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Triangulation_cell_base_with_info_3.h>
-#include <CGAL/Triangulation_vertex_base_with_info_3.h>
+#include <CGAL/Triangulation_vertex_base_3.h>
 
 #include <array>
+#include <cstddef>
 
 namespace isotet::detail {
 
@@ -25,6 +25,7 @@ struct VertexInfo
   VertexKind kind = VertexKind::Interior;
   int index = -1; ///< feature, crease or patch index; -1 for interior and far vertices
   int id = -1;    ///< insertion order: a deterministic key (handles are memory addresses)
+  double creaseDistance = -1; ///< distance to the nearest crease; < 0 until first needed
 };
 
 /// Restricted state of one facet, stored on both cells that share it.
@@ -47,10 +48,52 @@ struct CellInfo
   unsigned regionStamp = 0; ///< independent-set construction: which batch claimed this cell
 };
 
-using VertexBase = CGAL::Triangulation_vertex_base_with_info_3<VertexInfo, Kernel>;
-using CellBase = CGAL::Triangulation_cell_base_with_info_3<CellInfo, Kernel,
-                                                           CGAL::Delaunay_triangulation_cell_base_3<Kernel>>;
-using Tds = CGAL::Triangulation_data_structure_3<VertexBase, CellBase>;
+/// Vertex and cell bases carrying the infos above and a time stamp. With time stamps,
+/// CGAL orders handles by creation rather than by memory address (e.g. which cell of a
+/// facet the facet iterator reports), so that a run is reproducible.
+template <class Gt, class Vb = CGAL::Triangulation_vertex_base_3<Gt>>
+class MesherVertexBase : public Vb
+{
+public:
+  template <class Tds2>
+  struct Rebind_TDS
+  {
+    using Other = MesherVertexBase<Gt, typename Vb::template Rebind_TDS<Tds2>::Other>;
+  };
+  using Vb::Vb;
+  using Has_timestamp = CGAL::Tag_true;
+  std::size_t time_stamp() const { return Stamp; }
+  void set_time_stamp(const std::size_t& s) { Stamp = s; }
+  VertexInfo& info() { return Info; }
+  const VertexInfo& info() const { return Info; }
+
+private:
+  VertexInfo Info;
+  std::size_t Stamp = std::size_t(-1);
+};
+
+template <class Gt, class Cb = CGAL::Delaunay_triangulation_cell_base_3<Gt>>
+class MesherCellBase : public Cb
+{
+public:
+  template <class Tds2>
+  struct Rebind_TDS
+  {
+    using Other = MesherCellBase<Gt, typename Cb::template Rebind_TDS<Tds2>::Other>;
+  };
+  using Cb::Cb;
+  using Has_timestamp = CGAL::Tag_true;
+  std::size_t time_stamp() const { return Stamp; }
+  void set_time_stamp(const std::size_t& s) { Stamp = s; }
+  CellInfo& info() { return Info; }
+  const CellInfo& info() const { return Info; }
+
+private:
+  CellInfo Info;
+  std::size_t Stamp = std::size_t(-1);
+};
+
+using Tds = CGAL::Triangulation_data_structure_3<MesherVertexBase<Kernel>, MesherCellBase<Kernel>>;
 using Delaunay = CGAL::Delaunay_triangulation_3<Kernel, Tds>;
 
 using VertexHandle = Delaunay::Vertex_handle;
@@ -60,12 +103,6 @@ using Edge = Delaunay::Edge;
 
 inline Point toPoint(const Vec3& v) { return Point(v[0], v[1], v[2]); }
 inline Vec3 toVec(const Point& p) { return {p.x(), p.y(), p.z()}; }
-
-/// Vertices on creases or at features: the only ones whose edges can be restricted edges.
-inline bool isOnCreaseOrFeature(VertexHandle v)
-{
-  return v->info().kind == VertexKind::Feature || v->info().kind == VertexKind::Crease;
-}
 
 /// The three vertices of facet (c, i), in CGAL's order.
 inline std::array<VertexHandle, 3> facetVertices(CellHandle c, int i)

@@ -6,10 +6,21 @@
 
 namespace isotet::detail {
 
-RestrictedDelaunay::RestrictedDelaunay(Delaunay& tr, const SurfaceOracle& oracle)
+RestrictedDelaunay::RestrictedDelaunay(Delaunay& tr, const SurfaceOracle& oracle, const InputComplex& complex)
   : Tr(tr)
   , Oracle(oracle)
+  , DistanceToCreases(complex)
 {
+}
+
+double RestrictedDelaunay::creaseDistance(VertexHandle v) const
+{
+  double& d = v->info().creaseDistance;
+  if (d < 0)
+    d = v->info().kind == VertexKind::Feature || v->info().kind == VertexKind::Crease
+          ? 0.0
+          : DistanceToCreases(toVec(v->point()));
+  return d;
 }
 
 void RestrictedDelaunay::computeCell(CellHandle c)
@@ -90,7 +101,10 @@ void RestrictedDelaunay::computeFacet(CellHandle c, int i)
 
 bool RestrictedDelaunay::dualCreaseHit(const Edge& e, EdgeRecord& out) const
 {
+  const VertexHandle a = e.first->vertex(e.second), b = e.first->vertex(e.third);
+  const Vec3 pa = toVec(a->point());
   std::vector<Vec3> polygon;
+  double farthest = 0; // largest circumradius of the incident cells
   auto circulator = Tr.incident_cells(e);
   const auto done = circulator;
   do
@@ -98,9 +112,14 @@ bool RestrictedDelaunay::dualCreaseHit(const Edge& e, EdgeRecord& out) const
     if (Tr.is_infinite(circulator))
       return false;
     polygon.push_back(toVec(circulator->info().circumcenter));
+    farthest = std::max(farthest, distance(polygon.back(), pa));
   } while (++circulator != done);
 
-  const VertexHandle a = e.first->vertex(e.second), b = e.first->vertex(e.third);
+  // A crease point x on the dual face is as far from a and b as from its nearest
+  // vertices, and |x - a| is convex over the face, so at most the largest circumradius:
+  // endpoints farther than that from every crease rule the edge out without a query.
+  if (creaseDistance(a) > farthest || creaseDistance(b) > farthest)
+    return false;
   const std::vector<CreaseHit> hits = Oracle.polygonCreaseIntersections(polygon);
   if (hits.empty())
     return false;
@@ -133,20 +152,18 @@ void RestrictedDelaunay::update()
         computeFacet(c, i);
 
   // A Voronoi face changes only when one of the edge's incident cells is new, so the
-  // new cells' edges are the dirty ones. Restricted edges are only sought between
-  // crease or feature vertices: an edge whose dual face meets a crease but has an
-  // endpoint off the creases means the crease is undersampled there, which the
-  // 1-disk condition at its crease endpoint (or further refinement) repairs.
+  // new cells' edges are the dirty ones. Any edge may be restricted (a surface vertex
+  // next to a crease often owns part of it); dualCreaseHit rules most out cheaply.
   std::map<EdgeKey, Edge> dirty;
-  for (CellHandle c : fresh)
-  {
-    if (Tr.is_infinite(c))
-      continue;
-    for (int i = 0; i < 4; ++i)
-      for (int j = i + 1; j < 4; ++j)
-        if (isOnCreaseOrFeature(c->vertex(i)) && isOnCreaseOrFeature(c->vertex(j)))
+  if (DistanceToCreases.hasCreases())
+    for (CellHandle c : fresh)
+    {
+      if (Tr.is_infinite(c))
+        continue;
+      for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j)
           dirty.emplace(edgeKey(c->vertex(i), c->vertex(j)), Edge(c, i, j));
-  }
+    }
   for (const auto& [key, edge] : dirty)
   {
     EdgeRecord r;

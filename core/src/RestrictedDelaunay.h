@@ -4,6 +4,7 @@
 // cells CGAL created (and the facets and crease edges they touch) are recomputed.
 #pragma once
 
+#include "CreaseDistance.h"
 #include "MesherTriangulation.h"
 
 #include <map>
@@ -12,6 +13,7 @@
 
 namespace isotet {
 class SurfaceOracle;
+class InputComplex;
 }
 
 namespace isotet::detail {
@@ -35,7 +37,7 @@ inline EdgeKey edgeKey(VertexHandle a, VertexHandle b)
 class RestrictedDelaunay
 {
 public:
-  RestrictedDelaunay(Delaunay& tr, const SurfaceOracle& oracle);
+  RestrictedDelaunay(Delaunay& tr, const SurfaceOracle& oracle, const InputComplex& complex);
 
   /// Recomputes the state of every cell created since the last call, of the facets of
   /// those cells and of the crease edges they contain; forgets edges that disappeared.
@@ -66,6 +68,8 @@ public:
   /// Intersection of the edge's dual Voronoi face with the creases farthest from the
   /// edge's midpoint, for any finite edge; false when the face misses every crease.
   bool dualCreaseHit(const Edge& e, EdgeRecord& out) const;
+  /// Distance from the vertex to the nearest crease, cached in the vertex.
+  double creaseDistance(VertexHandle v) const;
 
 private:
   void computeCell(CellHandle c);
@@ -73,6 +77,7 @@ private:
 
   Delaunay& Tr;
   const SurfaceOracle& Oracle;
+  CreaseDistance DistanceToCreases;
   unsigned Epoch = 0;
   std::map<EdgeKey, EdgeRecord> Edges;
 };

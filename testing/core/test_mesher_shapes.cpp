@@ -86,3 +86,101 @@ TEST(MesherShapes, SphereMeetsAllCriteria)
     if (m.pointDimension[i] == 2)
       EXPECT_LT(oracle.closestOnSurface(m.points[i]).distance, 1e-9);
 }
+
+TEST(MesherShapes, CubeKeepsCornersAndSharpEdges)
+{
+  const SurfaceInput input = shapes::cube(1.0, {0, 0, 0}, 4);
+  const InputComplex complex = InputComplex::build(input);
+  Criteria criteria;
+  criteria.maxEdgeLength = 0.2;
+  criteria.approximationError = 0.005;
+  criteria.manifoldBoundary = true;
+  criteria.preserveTopology = true;
+  const TetMesh m = generateMesh(complex, criteria, MeshOptions{});
+  printSummary("cube", m);
+  expectCriteriaMet(m, complex, criteria, true);
+  EXPECT_NEAR(meshVolume(m), 1.0, 0.01);
+  const SurfaceOracle oracle(complex);
+  EXPECT_LE(hausdorffDistance(m, complex, oracle), 3 * criteria.approximationError);
+  // The eight corners are vertices, and crease vertices lie on the cube's edges.
+  int corners = 0;
+  for (size_t i = 0; i < m.points.size(); ++i)
+  {
+    const Vec3& p = m.points[i];
+    if (m.pointDimension[i] == 0)
+    {
+      ++corners;
+      for (double c : p)
+        EXPECT_NEAR(std::abs(c), 0.5, 1e-12);
+    }
+    if (m.pointDimension[i] == 1)
+    {
+      int atExtremes = 0;
+      for (double c : p)
+        atExtremes += std::abs(std::abs(c) - 0.5) < 1e-9;
+      EXPECT_GE(atExtremes, 2) << "crease vertex off the cube's edges";
+    }
+  }
+  EXPECT_EQ(corners, 8);
+  // With the topology criterion every boundary triangle lies in one face of the cube.
+  for (const auto& t : m.boundaryTriangles)
+  {
+    bool sharedPlane = false;
+    for (int axis = 0; axis < 3 && !sharedPlane; ++axis)
+      for (double side : {-0.5, 0.5})
+      {
+        bool all = true;
+        for (int v : t)
+          all = all && std::abs(m.points[v][axis] - side) < 1e-9;
+        sharedPlane = sharedPlane || all;
+      }
+    EXPECT_TRUE(sharedPlane);
+  }
+}
+
+TEST(MesherShapes, CylinderMeetsAllCriteria)
+{
+  const SurfaceInput input = shapes::cylinder(0.5, 2.0, 48, 12);
+  const InputComplex complex = InputComplex::build(input);
+  Criteria criteria;
+  criteria.maxEdgeLength = 0.2;
+  criteria.approximationError = 0.01;
+  criteria.manifoldBoundary = true;
+  const TetMesh m = generateMesh(complex, criteria, MeshOptions{});
+  printSummary("cylinder", m);
+  expectCriteriaMet(m, complex, criteria, true);
+  const double volume = shapes::enclosedVolume(input);
+  EXPECT_NEAR(meshVolume(m), volume, 0.01 * volume);
+  const SurfaceOracle oracle(complex);
+  EXPECT_LE(hausdorffDistance(m, complex, oracle), 3 * criteria.approximationError);
+  int rimVertices = 0;
+  for (size_t i = 0; i < m.points.size(); ++i)
+    if (m.pointDimension[i] == 1)
+    {
+      ++rimVertices;
+      EXPECT_NEAR(std::abs(m.points[i][2]), 1.0, 1e-9);
+    }
+  EXPECT_GE(rimVertices, 2 * 16); // rim length pi over sizing 0.2, on both rims
+}
+
+TEST(MesherShapes, HollowBallLeavesTheCavityEmpty)
+{
+  const SurfaceInput input = shapes::nestedSpheres(0.5, true);
+  const InputComplex complex = InputComplex::build(input);
+  Criteria criteria;
+  criteria.maxEdgeLength = 0.2;
+  criteria.approximationError = 0.01;
+  criteria.manifoldBoundary = true;
+  const TetMesh m = generateMesh(complex, criteria, MeshOptions{});
+  printSummary("hollow ball", m);
+  expectCriteriaMet(m, complex, criteria, true);
+  const double volume = shapes::enclosedVolume(input);
+  EXPECT_NEAR(meshVolume(m), volume, 0.01 * volume);
+  for (const auto& t : m.tets)
+  {
+    const Vec3 c = 0.25 * (m.points[t[0]] + m.points[t[1]] + m.points[t[2]] + m.points[t[3]]);
+    EXPECT_GT(norm(c), 0.5 - 0.05);
+  }
+  const SurfaceOracle oracle(complex);
+  EXPECT_LE(hausdorffDistance(m, complex, oracle), 3 * criteria.approximationError);
+}

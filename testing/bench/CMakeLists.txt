@@ -1,0 +1,23 @@
+# isotet-bench-refinement: IsoTet's refinement alone against CGAL's make_mesh_3 with
+# refinement only, on the shared models. A measurement program, not a test; CGAL Mesh_3
+# is linked here only as the peer, never by the product.
+#
+# Inside the IsoTet build: add_subdirectory(bench) from testing/CMakeLists.txt.
+# Standalone:  cmake -S testing/bench -B build-bench -G Ninja && cmake --build build-bench
+cmake_minimum_required(VERSION 3.16)
+if(NOT TARGET IsoTet::Core)
+  project(IsoTetBench LANGUAGES C CXX)
+  set(CMAKE_CXX_STANDARD 17)
+  set(CMAKE_CXX_STANDARD_REQUIRED ON)
+  if(NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+  endif()
+  include(GNUInstallDirs)
+  add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../../core ${CMAKE_CURRENT_BINARY_DIR}/core)
+  get_filename_component(ISOTET_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/data" ABSOLUTE)
+endif()
+
+find_package(CGAL REQUIRED)
+add_executable(isotet-bench-refinement isotet-bench-refinement.cpp)
+target_link_libraries(isotet-bench-refinement PRIVATE IsoTet::Core CGAL::CGAL)
+target_compile_definitions(isotet-bench-refinement PRIVATE ISOTET_SHARED_DATA_DIR="${ISOTET_SHARED_DATA_DIR}")
