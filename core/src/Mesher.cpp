@@ -224,10 +224,31 @@ TetMesh extractMesh(const Delaunay& tr, const SurfaceOracle& oracle)
 } // namespace
 } // namespace detail
 
-TetMesh generateMesh(const InputComplex& complex, const Criteria& criteria, const MeshOptions& options,
-                     ProgressMonitor* monitor)
+namespace detail {
+namespace {
+
+/// The user's criteria expressed in the canonical frame: lengths divided by its scale,
+/// fields evaluated at the world point. Ratios and flags do not change.
+Criteria criteriaInFrame(const Criteria& world, const Similarity& frame)
 {
-  using namespace detail;
+  Criteria local = world;
+  if (world.maxEdgeLength > 0)
+    local.maxEdgeLength = world.maxEdgeLength / frame.scale;
+  if (world.approximationError > 0)
+    local.approximationError = world.approximationError / frame.scale;
+  if (world.sizingField)
+    local.sizingField = [f = world.sizingField, frame](const Vec3& x) { return f(frame.toWorld(x)) / frame.scale; };
+  if (world.approximationField)
+    local.approximationField = [f = world.approximationField, frame](const Vec3& x) {
+      return f(frame.toWorld(x)) / frame.scale;
+    };
+  return local;
+}
+
+/// Algorithm 1 on a complex already in the canonical frame.
+TetMesh meshInCanonicalFrame(const InputComplex& complex, const Criteria& criteria, const MeshOptions& options,
+                             ProgressMonitor* monitor)
+{
   if (options.optimizer != Optimizer::None)
     throw std::runtime_error("mesh optimization (NODT / Lloyd) is not implemented yet (refinement only)");
   if (options.perturbSlivers)
@@ -264,6 +285,23 @@ TetMesh generateMesh(const InputComplex& complex, const Criteria& criteria, cons
   mesh.stats = stats;
   if (monitor)
     monitor->progress("refinement", stats.rounds, 1.0);
+  return mesh;
+}
+
+} // namespace
+} // namespace detail
+
+TetMesh generateMesh(const InputComplex& complex, const Criteria& criteria, const MeshOptions& options,
+                     ProgressMonitor* monitor)
+{
+  // Meshing in a frame where the input is centred and of unit extent makes the result
+  // independent of the input's units and position (and keeps circumcentres accurate far
+  // from the origin); the mesh is mapped back at the end.
+  const Similarity frame = complex.canonicalFrame();
+  TetMesh mesh = detail::meshInCanonicalFrame(complex.inFrame(frame), detail::criteriaInFrame(criteria, frame),
+                                              options, monitor);
+  for (Vec3& p : mesh.points)
+    p = frame.toWorld(p);
   return mesh;
 }
 
