@@ -172,7 +172,10 @@ private:
       if (Criteria.manifoldBoundary && !Rdt.separatesSubdomains(f.first, f.second))
         s = std::max(s, score::SideConsistency);
       if (s > 1)
+      {
         Result.facets.push_back(candidate(s, r.surfacePoint, VertexKind::Surface, r.patch, f.first, v[0]));
+        Result.facets.back().facet = f.second;
+      }
     }
   }
 
@@ -204,6 +207,7 @@ private:
         const FacetRecord& r = RestrictedDelaunay::facet(worst->facet.first, worst->facet.second);
         Result.facets.push_back(candidate(score::DiskCondition, r.surfacePoint, VertexKind::Surface, r.patch,
                                           worst->facet.first, worst->vertices[0]));
+        Result.facets.back().facet = worst->facet.second;
       }
     }
   }

@@ -30,6 +30,7 @@ struct SteinerCandidate
   int index = -1;                         ///< its crease or patch
   double radius = 0;                      ///< radius of the primitive's empty (restricted Delaunay) ball
   CellHandle hint;                        ///< a cell near the point, to start locating
+  int facet = -1;                         ///< for a facet's point: the facet is (hint, facet)
   int order = 0;                          ///< generation order: deterministic tie break
 };
 

@@ -88,11 +88,15 @@ bool SteinerPlacement::clearOfVertices(const SteinerCandidate& c, const std::vec
   return nearest2 >= 0.25 * c.radius * c.radius;
 }
 
-bool SteinerPlacement::place(SteinerCandidate& c, std::vector<CellHandle>& region) const
+bool SteinerPlacement::place(SteinerCandidate& c, std::vector<CellHandle>& region, unsigned claimed) const
 {
   std::vector<CellHandle> cells;
   if (!conflicts(c.point, c.hint, cells))
     return false;
+  if (claimed != 0)
+    for (CellHandle cell : cells)
+      if (cell->info().regionStamp == claimed)
+        return false;
   if (c.kind == VertexKind::Interior)
   {
     CellHandle on;
@@ -156,7 +160,12 @@ void IndependentSetBuilder::addSorted(const std::vector<SteinerCandidate>& sorte
   {
     if (out.size() >= capacity)
       return;
-    if (Placement.place(c, region) && isFree(region))
+    // A facet's surface point lies in the union of its two cells' circumballs, so its
+    // region holds both cells: when either is claimed, skip the conflict search.
+    if (c.kind == VertexKind::Surface && c.facet >= 0 &&
+        (c.hint->info().regionStamp == Stamp || c.hint->neighbor(c.facet)->info().regionStamp == Stamp))
+      continue;
+    if (Placement.place(c, region, Stamp) && isFree(region))
       claim(region, c, out);
   }
 }
@@ -184,8 +193,12 @@ void IndependentSetBuilder::addTetsByMultipleChoice(const std::vector<BadTet>& t
       const BadTet tet = pool[k];
       pool[k] = pool.back();
       pool.pop_back();
-      // A claimed tet is in conflict with its own circumcenter: skip it without placing.
-      if (tet.cell->info().regionStamp == Stamp)
+      // A tet is in conflict with its own circumcenter, so its region holds it and its
+      // facet neighbours: when one of them is claimed, skip it without placing.
+      bool claimed = tet.cell->info().regionStamp == Stamp;
+      for (int i = 0; i < 4 && !claimed; ++i)
+        claimed = tet.cell->neighbor(i)->info().regionStamp == Stamp;
+      if (claimed)
         continue;
       Choice ch;
       ch.candidate.score = tet.score;
@@ -194,7 +207,7 @@ void IndependentSetBuilder::addTetsByMultipleChoice(const std::vector<BadTet>& t
       ch.candidate.kind = VertexKind::Interior;
       ch.candidate.hint = tet.cell;
       ch.candidate.order = order++;
-      if (Placement.place(ch.candidate, ch.region) && isFree(ch.region))
+      if (Placement.place(ch.candidate, ch.region, Stamp) && isFree(ch.region))
         container.push_back(std::move(ch));
     }
     if (container.empty())

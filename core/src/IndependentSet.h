@@ -36,8 +36,9 @@ public:
   /// Applies the encroachment rules to `c` (updating its point, kind and index) and
   /// returns its conflict region: the cells in conflict plus their facet neighbours.
   /// False when the point cannot be inserted (it is already a vertex, or far nearer to
-  /// one than its ball's radius).
-  bool place(SteinerCandidate& c, std::vector<CellHandle>& region) const;
+  /// one than its ball's radius), or, as a shortcut for the independent set, when a cell
+  /// in conflict with the original point already carries the stamp `claimed` (non-zero).
+  bool place(SteinerCandidate& c, std::vector<CellHandle>& region, unsigned claimed = 0) const;
 
 private:
   bool conflicts(const Point& p, CellHandle hint, std::vector<CellHandle>& cells) const;

@@ -26,6 +26,7 @@ struct VertexInfo
   int index = -1; ///< feature, crease or patch index; -1 for interior and far vertices
   int id = -1;    ///< insertion order: a deterministic key (handles are memory addresses)
   double creaseDistance = -1; ///< distance to the nearest crease; < 0 until first needed
+  int restrictedEdges = 0;    ///< incident restricted edges: lets most edge look-ups be skipped
 };
 
 /// Restricted state of one facet, stored on both cells that share it.

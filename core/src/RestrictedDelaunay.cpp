@@ -135,6 +135,20 @@ bool RestrictedDelaunay::dualCreaseHit(const Edge& e, EdgeRecord& out) const
   return true;
 }
 
+void RestrictedDelaunay::countIncident(const EdgeRecord& e, int change)
+{
+  e.a->info().restrictedEdges += change;
+  e.b->info().restrictedEdges += change;
+}
+
+std::map<EdgeKey, EdgeRecord>::iterator RestrictedDelaunay::forget(std::map<EdgeKey, EdgeRecord>::iterator it)
+{
+  if (it == Edges.end())
+    return it;
+  countIncident(it->second, -1);
+  return Edges.erase(it);
+}
+
 void RestrictedDelaunay::update()
 {
   ++Epoch;
@@ -168,16 +182,21 @@ void RestrictedDelaunay::update()
   {
     EdgeRecord r;
     if (dualCreaseHit(edge, r))
-      Edges[key] = r;
+    {
+      if (Edges.emplace(key, r).second)
+        countIncident(r, +1);
+      else
+        Edges[key] = r;
+    }
     else
-      Edges.erase(key);
+      forget(Edges.find(key));
   }
   for (auto it = Edges.begin(); it != Edges.end();)
   {
     CellHandle c;
     int i, j;
     if (!dirty.count(it->first) && !Tr.is_edge(it->second.a, it->second.b, c, i, j))
-      it = Edges.erase(it);
+      it = forget(it);
     else
       ++it;
   }
@@ -194,6 +213,8 @@ std::vector<Facet> RestrictedDelaunay::restrictedFacets() const
 
 const EdgeRecord* RestrictedDelaunay::restrictedEdge(VertexHandle a, VertexHandle b) const
 {
+  if (a->info().restrictedEdges == 0 || b->info().restrictedEdges == 0)
+    return nullptr;
   auto it = Edges.find(edgeKey(a, b));
   return it == Edges.end() ? nullptr : &it->second;
 }

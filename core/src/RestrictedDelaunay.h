@@ -74,6 +74,8 @@ public:
 private:
   void computeCell(CellHandle c);
   void computeFacet(CellHandle c, int i);
+  void countIncident(const EdgeRecord& e, int change);
+  std::map<EdgeKey, EdgeRecord>::iterator forget(std::map<EdgeKey, EdgeRecord>::iterator it);
 
   Delaunay& Tr;
   const SurfaceOracle& Oracle;

@@ -184,3 +184,31 @@ TEST(MesherShapes, HollowBallLeavesTheCavityEmpty)
   const SurfaceOracle oracle(complex);
   EXPECT_LE(hausdorffDistance(m, complex, oracle), 3 * criteria.approximationError);
 }
+
+TEST(MesherShapes, NestedSheetsGiveTwoSubdomains)
+{
+  const SurfaceInput input = shapes::nestedSpheres(0.5, false);
+  const InputComplex complex = InputComplex::build(input);
+  ASSERT_EQ(complex.subdomainCount(), 2);
+  Criteria criteria;
+  criteria.maxEdgeLength = 0.2;
+  criteria.approximationError = 0.003; // 1% of the inner ball's volume needs a fine chord error
+  criteria.manifoldBoundary = true;
+  const TetMesh m = generateMesh(complex, criteria, MeshOptions{});
+  printSummary("two sub-domains", m);
+  expectCriteriaMet(m, complex, criteria, true);
+  // Each sub-domain's tets fill its own region: the inner ball and the shell around it.
+  double volume[3] = {0, 0, 0};
+  for (size_t t = 0; t < m.tets.size(); ++t)
+  {
+    const auto& q = m.tets[t];
+    ASSERT_GE(m.tetSubdomain[t], 1);
+    ASSERT_LE(m.tetSubdomain[t], 2);
+    volume[m.tetSubdomain[t]] += signedVolume(m.points[q[0]], m.points[q[1]], m.points[q[2]], m.points[q[3]]);
+  }
+  const double inner = shapes::enclosedVolume(shapes::sphere(0.5, {0, 0, 0}, 3));
+  const double outer = shapes::enclosedVolume(shapes::sphere(1.0, {0, 0, 0}, 3));
+  const double innerMeshed = std::min(volume[1], volume[2]), shellMeshed = std::max(volume[1], volume[2]);
+  EXPECT_NEAR(innerMeshed, inner, 0.01 * inner);
+  EXPECT_NEAR(shellMeshed, outer - inner, 0.01 * (outer - inner));
+}
