@@ -78,4 +78,14 @@ if(ISOTET_PARAVIEW AND ISOTET_XVFB_RUN)
     ENVIRONMENT "ISOTET_PLUGIN=${ISOTET_PLUGIN_FILE};ISOTET_SCREENSHOT=${CMAKE_CURRENT_BINARY_DIR}/isotet-gui.png"
     PASS_REGULAR_EXPRESSION "IsoTet GUI: [1-9][0-9]* tets rendered"
     FAIL_REGULAR_EXPRESSION "${fail_on_errors}")
+  # The same session with the "IsoTet Quality" dock tracing what it shows: its histogram
+  # (fetched from ParaView's histogram filter) must bin every tet.
+  add_test(NAME python.gui_quality_dock
+    COMMAND "${ISOTET_XVFB_RUN}" -a -s "-screen 0 1280x1024x24"
+      "${ISOTET_PARAVIEW}" "--script=${CMAKE_CURRENT_SOURCE_DIR}/TestIsoTetGui.py" --exit)
+  set_tests_properties(python.gui_quality_dock PROPERTIES
+    LABELS "python;gui"
+    ENVIRONMENT "ISOTET_PLUGIN=${ISOTET_PLUGIN_FILE};ISOTET_SCREENSHOT=${CMAKE_CURRENT_BINARY_DIR}/isotet-gui-dock.png;ISOTET_QUALITY_DOCK_TRACE=1"
+    PASS_REGULAR_EXPRESSION "IsoTet Quality dock: all [1-9][0-9]* tets binned, [1-9][0-9]* statistics"
+    FAIL_REGULAR_EXPRESSION "${fail_on_errors};IsoTet Quality dock: only")
 endif()
