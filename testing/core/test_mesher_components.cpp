@@ -1,0 +1,153 @@
+// The mesher's CGAL-free components: criteria resolution (paper 2.2), patch / crease
+// membership for the topology criterion (2.4), initial samples (2.3).
+#include "../../core/src/InitialSamples.h"
+#include "../../core/src/PscMembership.h"
+#include "../../core/src/RefinementCriteria.h"
+#include "TestShapes.h"
+#include "isotet/InputComplex.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+using namespace isotet;
+using namespace isotet::detail;
+
+TEST(MesherComponents, CriteriaDefaultsScaleWithTheBoundingBox)
+{
+  const InputComplex cube = InputComplex::build(shapes::cube(2.0, {1, 1, 1}, 2));
+  const double diagonal = cube.bounds().diagonal();
+  const ResolvedCriteria r = resolveCriteria(Criteria{}, cube);
+  EXPECT_NEAR(r.sizeAt({0, 0, 0}), 0.05 * diagonal, 1e-12);
+  EXPECT_NEAR(r.approximationAt({0, 0, 0}), 0.002 * diagonal, 1e-12);
+  EXPECT_EQ(r.facetShape(), 2);
+  EXPECT_EQ(r.tetShape(), 2);
+  EXPECT_FALSE(r.diskCondition());
+}
+
+TEST(MesherComponents, FieldsOverrideConstantsWhereTheyArePositive)
+{
+  const InputComplex cube = InputComplex::build(shapes::cube());
+  Criteria c;
+  c.maxEdgeLength = 0.3;
+  c.sizingField = [](const Vec3& p) { return p[0] > 0 ? 0.1 : -1.0; };
+  c.approximationError = 0.01;
+  c.approximationField = [](const Vec3&) { return std::numeric_limits<double>::quiet_NaN(); };
+  c.manifoldBoundary = true;
+  const ResolvedCriteria r = resolveCriteria(c, cube);
+  EXPECT_EQ(r.sizeAt({1, 0, 0}), 0.1);
+  EXPECT_EQ(r.sizeAt({-1, 0, 0}), 0.3); // field <= 0: the constant
+  EXPECT_EQ(r.approximationAt({0, 0, 0}), 0.01); // not finite: the constant
+  EXPECT_TRUE(r.diskCondition());
+
+  const ResolvedCriteria loose = r.relaxed(2);
+  EXPECT_EQ(loose.sizeAt({1, 0, 0}), 0.2);
+  EXPECT_EQ(loose.approximationAt({0, 0, 0}), 0.02);
+  EXPECT_EQ(loose.facetShape(), 4);
+  EXPECT_EQ(loose.tetShape(), 4);
+}
+
+TEST(MesherComponents, NonFiniteCriteriaAreRejected)
+{
+  const InputComplex cube = InputComplex::build(shapes::cube());
+  Criteria c;
+  c.maxEdgeLength = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(resolveCriteria(c, cube), std::runtime_error);
+  c.maxEdgeLength = 0.1;
+  c.tetShapeBound = std::nan("");
+  EXPECT_THROW(resolveCriteria(c, cube), std::runtime_error);
+}
+
+TEST(MesherComponents, MembershipFollowsTheComplex)
+{
+  const InputComplex cube = InputComplex::build(shapes::cube(1.0, {0, 0, 0}, 2));
+  ASSERT_EQ(cube.patchCount(), 6);
+  ASSERT_EQ(cube.creases().size(), 12u);
+  ASSERT_EQ(cube.featureVertices().size(), 8u);
+  const PscMembership m(cube);
+  for (size_t f = 0; f < 8; ++f)
+  {
+    EXPECT_EQ(m.patchesOf(VertexKind::Feature, static_cast<int>(f)).size(), 3u);
+    EXPECT_EQ(m.creasesOf(VertexKind::Feature, static_cast<int>(f)).size(), 3u);
+  }
+  for (int c = 0; c < 12; ++c)
+  {
+    EXPECT_EQ(m.patchesOf(VertexKind::Crease, c).size(), 2u);
+    EXPECT_EQ(m.creasesOf(VertexKind::Crease, c), std::vector<int>{c});
+  }
+  EXPECT_EQ(m.patchesOf(VertexKind::Surface, 4), std::vector<int>{4});
+  EXPECT_TRUE(m.patchesOf(VertexKind::Interior, -1).empty());
+  EXPECT_TRUE(m.creasesOf(VertexKind::Surface, 4).empty());
+
+  // A crease vertex and a corner at its end share a crease; the two faces beside a
+  // crease share it with the crease's vertices, a third face does not.
+  const int crease = 0;
+  const auto& ends = cube.creases()[crease].vertices;
+  const int corner = cube.vertexFeature(ends.front());
+  ASSERT_GE(corner, 0);
+  EXPECT_TRUE(PscMembership::shareValue({&m.creasesOf(VertexKind::Crease, crease), &m.creasesOf(VertexKind::Feature, corner)}));
+  const auto& beside = m.patchesOf(VertexKind::Crease, crease);
+  for (int p = 0; p < 6; ++p)
+  {
+    const auto& surface = m.patchesOf(VertexKind::Surface, p);
+    const bool isBeside = std::find(beside.begin(), beside.end(), p) != beside.end();
+    EXPECT_EQ(PscMembership::shareValue({&beside, &surface}), isBeside);
+  }
+  EXPECT_FALSE(PscMembership::shareValue({}));
+}
+
+TEST(MesherComponents, InitialSamplesCoverFeaturesCreasesAndPatches)
+{
+  const InputComplex cube = InputComplex::build(shapes::cube(1.0, {0, 0, 0}, 4));
+  const auto samples = complexSamples(cube);
+  std::map<VertexKind, int> count;
+  std::map<int, int> perPatch;
+  for (const auto& s : samples)
+  {
+    ++count[s.kind];
+    if (s.kind == VertexKind::Crease)
+    {
+      // On the cube's edges: two coordinates at +-0.5.
+      int extremes = 0;
+      for (double c : s.point)
+        extremes += std::abs(std::abs(c) - 0.5) < 1e-12;
+      EXPECT_GE(extremes, 2);
+    }
+    if (s.kind == VertexKind::Surface)
+    {
+      ++perPatch[s.index];
+      double maxAbs = 0;
+      for (double c : s.point)
+        maxAbs = std::max(maxAbs, std::abs(c));
+      EXPECT_NEAR(maxAbs, 0.5, 1e-12); // on the cube's surface
+    }
+  }
+  EXPECT_EQ(count[VertexKind::Feature], 8);
+  EXPECT_EQ(count[VertexKind::Crease], 24); // two inside each open crease
+  ASSERT_EQ(perPatch.size(), 6u);
+  for (const auto& [patch, n] : perPatch)
+    EXPECT_EQ(n, 4);
+
+  const InputComplex cylinder = InputComplex::build(shapes::cylinder(0.5, 2.0, 32, 8));
+  int rimSamples = 0;
+  for (const auto& s : complexSamples(cylinder))
+    rimSamples += s.kind == VertexKind::Crease;
+  EXPECT_EQ(rimSamples, 8); // four around each closed rim
+
+  // Far corners: a box grown by the diagonal on every side.
+  const auto corners = farCorners(cube);
+  ASSERT_EQ(corners.size(), 8u);
+  std::set<Vec3> distinct;
+  for (const auto& c : corners)
+  {
+    EXPECT_EQ(c.kind, VertexKind::Far);
+    distinct.insert(c.point);
+    for (double x : c.point)
+      EXPECT_NEAR(std::abs(x), 0.5 + cube.bounds().diagonal(), 1e-12);
+  }
+  EXPECT_EQ(distinct.size(), 8u);
+}
