@@ -155,17 +155,33 @@ bool reportStop(Stop stop, const MeshOptions& options, ProgressMonitor* monitor,
   return false;
 }
 
-/// The restricted tets (sub-domain > 0, no far corner) as plain arrays, with their
-/// boundary: facets towards a cell not output or of another sub-domain.
-TetMesh extractMesh(const Delaunay& tr, const SurfaceOracle& oracle)
+/// The restricted tets (sub-domain > 0, no far corner) as plain arrays in world
+/// coordinates, with their boundary: facets towards a cell not output or of another
+/// sub-domain.
+///
+/// A tet whose four vertices are (numerically) coplanar can be restricted: four
+/// cocircular points on a flat face make a zero-volume sliver with a fine radius-edge
+/// ratio. Mapping it back to world coordinates may flatten or invert it, so a tet that
+/// is not positively oriented in world coordinates is left out; its other two facets,
+/// in the same plane, then bound the mesh there. (Sliver perturbation, paper 2.6, is
+/// what removes such tets properly; it is not implemented yet.)
+TetMesh extractMesh(const Delaunay& tr, const SurfaceOracle& oracle, const Similarity& frame)
 {
+  std::map<int, Point> world; // by vertex id
+  auto worldPoint = [&](VertexHandle v) -> const Point& {
+    auto it = world.find(v->info().id);
+    if (it == world.end())
+      it = world.emplace(v->info().id, toPoint(frame.toWorld(toVec(v->point())))).first;
+    return it->second;
+  };
   auto isOutput = [&](CellHandle c) {
     if (tr.is_infinite(c) || c->info().subdomain <= 0)
       return false;
     for (int i = 0; i < 4; ++i)
       if (c->vertex(i)->info().kind == VertexKind::Far)
         return false;
-    return true;
+    return CGAL::orientation(worldPoint(c->vertex(0)), worldPoint(c->vertex(1)), worldPoint(c->vertex(2)),
+                             worldPoint(c->vertex(3))) == CGAL::POSITIVE;
   };
 
   TetMesh mesh;
@@ -178,7 +194,7 @@ TetMesh extractMesh(const Delaunay& tr, const SurfaceOracle& oracle)
   for (const auto& [id, v] : used)
   {
     indexOf[id] = static_cast<int>(mesh.points.size());
-    mesh.points.push_back(toVec(v->point()));
+    mesh.points.push_back(toVec(worldPoint(v)));
     mesh.pointDimension.push_back(static_cast<int>(v->info().kind));
     mesh.pointFeatureIndex.push_back(v->info().index);
   }
@@ -188,10 +204,7 @@ TetMesh extractMesh(const Delaunay& tr, const SurfaceOracle& oracle)
   {
     if (!isOutput(c))
       continue;
-    std::array<VertexHandle, 4> v{c->vertex(0), c->vertex(1), c->vertex(2), c->vertex(3)};
-    if (CGAL::orientation(v[0]->point(), v[1]->point(), v[2]->point(), v[3]->point()) != CGAL::POSITIVE)
-      std::swap(v[0], v[1]);
-    mesh.tets.push_back({index(v[0]), index(v[1]), index(v[2]), index(v[3])});
+    mesh.tets.push_back({index(c->vertex(0)), index(c->vertex(1)), index(c->vertex(2)), index(c->vertex(3))});
     mesh.tetSubdomain.push_back(c->info().subdomain);
 
     for (int i = 0; i < 4; ++i)
@@ -205,7 +218,8 @@ TetMesh extractMesh(const Delaunay& tr, const SurfaceOracle& oracle)
         continue;
       auto f = facetVertices(c, i);
       // Outward from c: the opposite vertex on the negative side.
-      if (CGAL::orientation(f[0]->point(), f[1]->point(), f[2]->point(), c->vertex(i)->point()) == CGAL::POSITIVE)
+      if (CGAL::orientation(worldPoint(f[0]), worldPoint(f[1]), worldPoint(f[2]), worldPoint(c->vertex(i))) ==
+          CGAL::POSITIVE)
         std::swap(f[0], f[1]);
       mesh.boundaryTriangles.push_back({index(f[0]), index(f[1]), index(f[2])});
       const FacetRecord& r = c->info().facets[i];
@@ -245,9 +259,10 @@ Criteria criteriaInFrame(const Criteria& world, const Similarity& frame)
   return local;
 }
 
-/// Algorithm 1 on a complex already in the canonical frame.
+/// Algorithm 1 on a complex already in the canonical frame; the mesh comes out in world
+/// coordinates.
 TetMesh meshInCanonicalFrame(const InputComplex& complex, const Criteria& criteria, const MeshOptions& options,
-                             ProgressMonitor* monitor)
+                             ProgressMonitor* monitor, const Similarity& frame)
 {
   if (options.optimizer != Optimizer::None)
     throw std::runtime_error("mesh optimization (NODT / Lloyd) is not implemented yet (refinement only)");
@@ -280,7 +295,7 @@ TetMesh meshInCanonicalFrame(const InputComplex& complex, const Criteria& criter
   if (goOn)
     reportStop(loop.refine(target, "refinement", 0.2, 1.0), options, monitor, stats);
   rdt.update();
-  TetMesh mesh = extractMesh(tr, oracle);
+  TetMesh mesh = extractMesh(tr, oracle, frame);
   stats.secondsRefinement = secondsSince(refinementStart);
   mesh.stats = stats;
   if (monitor)
@@ -298,11 +313,8 @@ TetMesh generateMesh(const InputComplex& complex, const Criteria& criteria, cons
   // independent of the input's units and position (and keeps circumcentres accurate far
   // from the origin); the mesh is mapped back at the end.
   const Similarity frame = complex.canonicalFrame();
-  TetMesh mesh = detail::meshInCanonicalFrame(complex.inFrame(frame), detail::criteriaInFrame(criteria, frame),
-                                              options, monitor);
-  for (Vec3& p : mesh.points)
-    p = frame.toWorld(p);
-  return mesh;
+  return detail::meshInCanonicalFrame(complex.inFrame(frame), detail::criteriaInFrame(criteria, frame), options,
+                                      monitor, frame);
 }
 
 } // namespace isotet
