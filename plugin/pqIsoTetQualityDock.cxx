@@ -71,7 +71,9 @@ protected:
       return;
     }
     const int labelHeight = painter.fontMetrics().height() + 4;
-    const QRectF plot(4, labelHeight, this->width() - 8, this->height() - 2 * labelHeight);
+    // Side margins leave room for the first and last axis labels.
+    const double margin = painter.fontMetrics().horizontalAdvance("75\u00B0") / 2.0 + 4;
+    const QRectF plot(margin, labelHeight, this->width() - 2 * margin, this->height() - 2 * labelHeight);
     const int largest = std::max(1, *std::max_element(this->Counts.begin(), this->Counts.end()));
     const double barWidth = plot.width() / this->Counts.size();
     for (int bin = 0; bin < this->Counts.size(); ++bin)
@@ -223,6 +225,7 @@ void pqIsoTetQualityDock::refresh()
           new QTableWidgetItem(integral ? QString::number(static_cast<long long>(value))
                                         : QString::number(value, 'g', 4)));
       }
+      this->Statistics->resizeColumnToContents(0);
       if (traceRequested())
       {
         int binned = 0;
