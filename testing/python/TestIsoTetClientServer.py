@@ -15,7 +15,7 @@ import tempfile
 import time
 
 SERVER_START_SECONDS = 60
-CLIENT_SECONDS = 240
+CLIENT_SECONDS = 180  # with the other bounds, under the ctest TIMEOUT of 300 s
 SERVER_EXIT_SECONDS = 30
 
 
