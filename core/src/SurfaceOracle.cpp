@@ -159,43 +159,40 @@ SurfaceOracle::SurfaceOracle(const InputComplex& complex)
 
 SurfaceOracle::~SurfaceOracle() = default;
 
-std::vector<SurfaceHit> SurfaceOracle::segmentIntersections(const Vec3& a, const Vec3& b) const
+namespace {
+/// Every hit of a linear query (segment or ray) starting at `origin` along `direction`,
+/// parameterised so that point = origin + t direction, sorted and without repeats.
+template <class Query>
+std::vector<SurfaceHit> linearHits(const TriangleTree& surface, const std::vector<int>& trianglePatches,
+                                   const Query& query, const Vec3& origin, const Vec3& direction,
+                                   double tolerance)
 {
-  const Segment query(toCgal(a), toCgal(b));
   if (query.is_degenerate())
     return {};
-  using Result = TriangleTree::Tree::Intersection_and_primitive_id<Segment>::Type;
+  using Result = typename TriangleTree::Tree::template Intersection_and_primitive_id<Query>::Type;
   std::vector<Result> results;
-  T->surface.tree.all_intersections(query, std::back_inserter(results));
-  const Vec3 d = b - a;
-  const double len2 = dot(d, d);
-  std::vector<SurfaceHit> hits;
-  for (const auto& r : results)
-  {
-    const Vec3 p = fromCgal(representativePoint(r.first));
-    const int f = T->surface.idOf(r.second);
-    hits.push_back({p, f, Complex.trianglePatches()[f], dot(p - a, d) / len2});
-  }
-  return sortedUnique(std::move(hits), T->tolerance);
-}
-
-std::vector<SurfaceHit> SurfaceOracle::rayIntersections(const Vec3& origin, const Vec3& direction) const
-{
-  const Ray query(toCgal(origin), K::Vector_3(direction[0], direction[1], direction[2]));
-  if (query.is_degenerate())
-    return {};
-  using Result = TriangleTree::Tree::Intersection_and_primitive_id<Ray>::Type;
-  std::vector<Result> results;
-  T->surface.tree.all_intersections(query, std::back_inserter(results));
+  surface.tree.all_intersections(query, std::back_inserter(results));
   const double len2 = dot(direction, direction);
   std::vector<SurfaceHit> hits;
   for (const auto& r : results)
   {
     const Vec3 p = fromCgal(representativePoint(r.first));
-    const int f = T->surface.idOf(r.second);
-    hits.push_back({p, f, Complex.trianglePatches()[f], dot(p - origin, direction) / len2});
+    const int f = surface.idOf(r.second);
+    hits.push_back({p, f, trianglePatches[f], dot(p - origin, direction) / len2});
   }
-  return sortedUnique(std::move(hits), T->tolerance);
+  return sortedUnique(std::move(hits), tolerance);
+}
+} // namespace
+
+std::vector<SurfaceHit> SurfaceOracle::segmentIntersections(const Vec3& a, const Vec3& b) const
+{
+  return linearHits(T->surface, Complex.trianglePatches(), Segment(toCgal(a), toCgal(b)), a, b - a, T->tolerance);
+}
+
+std::vector<SurfaceHit> SurfaceOracle::rayIntersections(const Vec3& origin, const Vec3& direction) const
+{
+  const Ray query(toCgal(origin), K::Vector_3(direction[0], direction[1], direction[2]));
+  return linearHits(T->surface, Complex.trianglePatches(), query, origin, direction, T->tolerance);
 }
 
 bool SurfaceOracle::segmentIntersectsSurface(const Vec3& a, const Vec3& b) const
