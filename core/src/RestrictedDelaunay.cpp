@@ -34,7 +34,71 @@ void RestrictedDelaunay::computeCell(CellHandle c)
   }
   info.circumcenter = CGAL::circumcenter(c->vertex(0)->point(), c->vertex(1)->point(),
                                          c->vertex(2)->point(), c->vertex(3)->point());
-  info.subdomain = Oracle.subdomainAt(toVec(info.circumcenter));
+  info.subdomain = UnknownSubdomain; // resolveSubdomains decides, after the facets
+}
+
+void RestrictedDelaunay::resolveSubdomains(const std::vector<CellHandle>& fresh)
+{
+  // Across a facet whose dual segment (or ray) meets no surface both circumcenters lie
+  // in the same sub-domain: the oracle's test is exact, any touching counts as a hit.
+  // So most new cells inherit their sub-domain instead of casting a ray of their own.
+  std::vector<CellHandle> stack;
+  auto spreadFrom = [&](CellHandle seed) {
+    stack.push_back(seed);
+    while (!stack.empty())
+    {
+      const CellHandle c = stack.back();
+      stack.pop_back();
+      for (int i = 0; i < 4; ++i)
+      {
+        const CellHandle n = c->neighbor(i);
+        if (n->info().subdomain == UnknownSubdomain && !c->info().facets[i].restricted && !Tr.is_infinite(Facet(c, i)))
+        {
+          n->info().subdomain = c->info().subdomain;
+          stack.push_back(n);
+        }
+      }
+    }
+  };
+  for (CellHandle c : fresh)
+    if (c->info().subdomain != UnknownSubdomain)
+      spreadFrom(c);
+  for (CellHandle c : fresh)
+  {
+    if (c->info().subdomain != UnknownSubdomain)
+      continue;
+    for (int i = 0; i < 4 && c->info().subdomain == UnknownSubdomain; ++i)
+    {
+      const CellHandle n = c->neighbor(i);
+      if (n->info().subdomain != UnknownSubdomain && !c->info().facets[i].restricted && !Tr.is_infinite(Facet(c, i)))
+        c->info().subdomain = n->info().subdomain;
+    }
+    if (c->info().subdomain == UnknownSubdomain)
+      c->info().subdomain = Oracle.subdomainAt(toVec(c->info().circumcenter));
+    spreadFrom(c);
+  }
+}
+
+void RestrictedDelaunay::restrictSeparatingFacets(const std::vector<CellHandle>& fresh)
+{
+  for (CellHandle c : fresh)
+    for (int i = 0; i < 4; ++i)
+    {
+      const CellHandle n = c->neighbor(i);
+      FacetRecord& r = c->info().facets[i];
+      if (r.restricted || c->info().subdomain == n->info().subdomain || Tr.is_infinite(Facet(c, i)))
+        continue;
+      // The circumcenters lie on different sides but no crossing was reported (two
+      // sub-domains decided by separate ray casts around a grazing dual edge): the facet
+      // still separates them.
+      const auto v = facetVertices(c, i);
+      const Vec3 center = toVec(CGAL::circumcenter(v[0]->point(), v[1]->point(), v[2]->point()));
+      const ClosestPoint cp = Oracle.closestOnSurface(center);
+      r.restricted = true;
+      r.surfacePoint = toPoint(cp.point);
+      r.patch = cp.feature;
+      n->info().facets[n->index(c)] = r;
+    }
 }
 
 void RestrictedDelaunay::computeFacet(CellHandle c, int i)
@@ -84,15 +148,6 @@ void RestrictedDelaunay::computeFacet(CellHandle c, int i)
       r.restricted = true;
       r.surfacePoint = toPoint(best->point);
       r.patch = best->patch;
-    }
-    else if (c->info().subdomain != n->info().subdomain)
-    {
-      // The two circumcenters lie on different sides but no crossing was reported
-      // (a numerically grazing dual edge): the facet still separates the sub-domains.
-      const ClosestPoint cp = Oracle.closestOnSurface(center);
-      r.restricted = true;
-      r.surfacePoint = toPoint(cp.point);
-      r.patch = cp.feature;
     }
   }
   c->info().facets[i] = r;
@@ -164,6 +219,8 @@ void RestrictedDelaunay::update()
     for (int i = 0; i < 4; ++i)
       if (c->info().facets[i].epoch != Epoch)
         computeFacet(c, i);
+  resolveSubdomains(fresh);
+  restrictSeparatingFacets(fresh);
 
   // A Voronoi face changes only when one of the edge's incident cells is new, so the
   // new cells' edges are the dirty ones. Any edge may be restricted (a surface vertex

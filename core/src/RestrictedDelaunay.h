@@ -74,6 +74,9 @@ public:
 private:
   void computeCell(CellHandle c);
   void computeFacet(CellHandle c, int i);
+  void resolveSubdomains(const std::vector<CellHandle>& fresh);
+  void restrictSeparatingFacets(const std::vector<CellHandle>& fresh);
+  static constexpr int UnknownSubdomain = -1;
   void countIncident(const EdgeRecord& e, int change);
   std::map<EdgeKey, EdgeRecord>::iterator forget(std::map<EdgeKey, EdgeRecord>::iterator it);
 
