@@ -92,7 +92,10 @@ using MeshCriteria = CGAL::Mesh_criteria_3<Tr>;
 /// CGAL's facet_angle bounds the smallest angle; a radius-edge ratio s allows down to asin(1 / (2 s)).
 double facetAngleFor(double ratio) { return std::asin(1.0 / (2.0 * ratio)) * 180.0 / std::acos(-1.0); }
 
-Result runCgal(const Setup& s)
+/// radiusFactor scales CGAL's facet and cell size bounds (circumradii): 1 gives the
+/// literal mapping; the "matched" run uses the circumradius of an equilateral triangle
+/// (L / sqrt 3) and of a regular tet (L sqrt 6 / 4) of edge L.
+Result runCgal(const Setup& s, bool matchedRadii)
 {
   Result r;
   SurfaceMesh sm;
@@ -105,9 +108,11 @@ Result runCgal(const Setup& s)
   const auto start = std::chrono::steady_clock::now();
   Domain domain(sm);
   domain.detect_features(60);
+  const double facetSize = matchedRadii ? s.size / std::sqrt(3.0) : s.size;
+  const double cellSize = matchedRadii ? s.size * std::sqrt(6.0) / 4 : s.size;
   MeshCriteria criteria(params::edge_size = s.size, params::facet_angle = facetAngleFor(s.ratio),
-                        params::facet_size = s.size, params::facet_distance = s.approximation,
-                        params::cell_radius_edge_ratio = s.ratio, params::cell_size = s.size);
+                        params::facet_size = facetSize, params::facet_distance = s.approximation,
+                        params::cell_radius_edge_ratio = s.ratio, params::cell_size = cellSize);
   const C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, params::no_perturb(), params::no_exude());
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::set<Tr::Vertex_handle> used;
@@ -201,7 +206,8 @@ int main(int argc, char** argv)
               "sigma_f = sigma_t = %.3g, sharp edges at 60 degrees. CGAL peer: Polyhedral_mesh_domain_with_features_3,\n"
               "detect_features(60), edge_size = facet_size = cell_size = L (CGAL bounds radii, not edges),\n"
               "facet_distance = eps, facet_angle = asin(1/(2 sigma_f)) = %.1f deg, cell_radius_edge_ratio = sigma_t,\n"
-              "no_perturb, no_exude. 'max e/L': longest tet edge over L. Memory: child's peak RSS.\n\n",
+              "no_perturb, no_exude. 'CGAL r': same with radii matched to edge L: facet_size = L/sqrt(3),\n"
+              "cell_size = L*sqrt(6)/4. 'max e/L': longest tet edge over L. Memory: child's peak RSS.\n\n",
               sizeFraction, approxFraction, ratio, facetAngleFor(ratio));
   for (const std::string& path : models)
   {
@@ -223,7 +229,8 @@ int main(int argc, char** argv)
     std::printf("  %-8s %9s %9s %9s %9s %9s %9s %9s\n", "mesher", "vertices", "tets", "min dih", "<10 deg",
                 "max e/L", "seconds", "peak MB");
     printRow("IsoTet", inChild([&] { return runIsoTet(s); }));
-    printRow("CGAL", inChild([&] { return runCgal(s); }));
+    printRow("CGAL", inChild([&] { return runCgal(s, false); }));
+    printRow("CGAL r", inChild([&] { return runCgal(s, true); }));
     std::printf("\n");
   }
   return 0;

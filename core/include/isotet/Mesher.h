@@ -82,9 +82,11 @@ struct TetMesh
   std::vector<int> pointDimension;    ///< 0 feature vertex, 1 crease, 2 surface, 3 interior
   std::vector<int> pointFeatureIndex; ///< feature / crease / patch index, -1 for interior
   std::vector<std::array<int, 4>> tets; ///< positively oriented
-  std::vector<int> tetSubdomain;
-  std::vector<std::array<int, 3>> boundaryTriangles; ///< restricted facets, outward from their tet
-  std::vector<int> boundaryPatch;
+  std::vector<int> tetSubdomain;      ///< 1..InputComplex::subdomainCount()
+  /// Facets of the tets towards no tet or a tet of another sub-domain, outward from their
+  /// tet; an interface between two sub-domains is listed once, outward from the lower id.
+  std::vector<std::array<int, 3>> boundaryTriangles;
+  std::vector<int> boundaryPatch; ///< input patch of each boundary triangle
   MeshStatistics stats;
 };
 
