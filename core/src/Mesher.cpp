@@ -185,20 +185,27 @@ TetMesh extractMesh(const Delaunay& tr, const SurfaceOracle& oracle, const Simil
   };
 
   TetMesh mesh;
-  std::map<int, VertexHandle> used; // by id: deterministic numbering
+  // Points numbered by vertex id (insertion order, dense): deterministic.
+  int idCount = 0;
+  for (auto v = tr.finite_vertices_begin(); v != tr.finite_vertices_end(); ++v)
+    idCount = std::max(idCount, v->info().id + 1);
+  std::vector<VertexHandle> used(idCount);
   for (auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c)
     if (isOutput(c))
       for (int i = 0; i < 4; ++i)
-        used.emplace(c->vertex(i)->info().id, c->vertex(i));
-  std::map<int, int> indexOf;
-  for (const auto& [id, v] : used)
+        used[c->vertex(i)->info().id] = c->vertex(i);
+  std::vector<int> indexOf(idCount, -1);
+  for (int id = 0; id < idCount; ++id)
   {
+    const VertexHandle v = used[id];
+    if (v == VertexHandle())
+      continue;
     indexOf[id] = static_cast<int>(mesh.points.size());
     mesh.points.push_back(toVec(worldPoint(v)));
     mesh.pointDimension.push_back(static_cast<int>(v->info().kind));
     mesh.pointFeatureIndex.push_back(v->info().index);
   }
-  auto index = [&](VertexHandle v) { return indexOf.at(v->info().id); };
+  auto index = [&](VertexHandle v) { return indexOf[v->info().id]; };
 
   for (auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c)
   {

@@ -225,7 +225,7 @@ void RestrictedDelaunay::update()
   // A Voronoi face changes only when one of the edge's incident cells is new, so the
   // new cells' edges are the dirty ones. Any edge may be restricted (a surface vertex
   // next to a crease often owns part of it); dualCreaseHit rules most out cheaply.
-  std::map<EdgeKey, Edge> dirty;
+  std::vector<std::pair<EdgeKey, Edge>> dirty;
   if (DistanceToCreases.hasCreases())
     for (CellHandle c : fresh)
     {
@@ -233,8 +233,12 @@ void RestrictedDelaunay::update()
         continue;
       for (int i = 0; i < 4; ++i)
         for (int j = i + 1; j < 4; ++j)
-          dirty.emplace(edgeKey(c->vertex(i), c->vertex(j)), Edge(c, i, j));
+          dirty.emplace_back(edgeKey(c->vertex(i), c->vertex(j)), Edge(c, i, j));
     }
+  auto byKey = [](const std::pair<EdgeKey, Edge>& x, const std::pair<EdgeKey, Edge>& y) { return x.first < y.first; };
+  std::stable_sort(dirty.begin(), dirty.end(), byKey);
+  dirty.erase(std::unique(dirty.begin(), dirty.end(), [](const auto& x, const auto& y) { return x.first == y.first; }),
+              dirty.end());
   for (const auto& [key, edge] : dirty)
   {
     EdgeRecord r;
@@ -252,7 +256,8 @@ void RestrictedDelaunay::update()
   {
     CellHandle c;
     int i, j;
-    if (!dirty.count(it->first) && !Tr.is_edge(it->second.a, it->second.b, c, i, j))
+    const bool wasDirty = std::binary_search(dirty.begin(), dirty.end(), std::make_pair(it->first, Edge()), byKey);
+    if (!wasDirty && !Tr.is_edge(it->second.a, it->second.b, c, i, j))
       it = forget(it);
     else
       ++it;
