@@ -6,6 +6,8 @@
 #include "isotet/Mesher.h"
 #include "isotet/SurfaceOracle.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -244,5 +246,22 @@ struct RecordingMonitor : ProgressMonitor
   bool abortRequested() override { return abortAfterProgress >= 0 && progressCalls >= abortAfterProgress; }
   void warning(const std::string& message) override { warnings.push_back(message); }
 };
+
+/// The validity every mesh must have, whatever the criteria: positively oriented tets,
+/// interior facets shared by two tets, the boundary exactly the once-used facets facing
+/// outward, a sub-domain per tet and a patch per boundary triangle.
+inline void expectValidMesh(const TetMesh& m)
+{
+  ASSERT_FALSE(m.tets.empty());
+  EXPECT_EQ(countNonPositiveTets(m), 0);
+  const FacetReport f = checkFacets(m);
+  EXPECT_EQ(f.overShared, 0);
+  EXPECT_EQ(f.duplicatedTets, 0);
+  EXPECT_EQ(f.boundaryNotOnce, 0);
+  EXPECT_EQ(f.onceNotBoundary, 0);
+  EXPECT_EQ(f.boundaryInward, 0);
+  EXPECT_EQ(m.tetSubdomain.size(), m.tets.size());
+  EXPECT_EQ(m.boundaryPatch.size(), m.boundaryTriangles.size());
+}
 
 } // namespace isotet::testing

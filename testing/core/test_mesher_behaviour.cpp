@@ -15,20 +15,6 @@ using namespace isotet::testing;
 
 namespace {
 
-void expectValidMesh(const TetMesh& m)
-{
-  ASSERT_FALSE(m.tets.empty());
-  EXPECT_EQ(countNonPositiveTets(m), 0);
-  const FacetReport f = checkFacets(m);
-  EXPECT_EQ(f.overShared, 0);
-  EXPECT_EQ(f.duplicatedTets, 0);
-  EXPECT_EQ(f.boundaryNotOnce, 0);
-  EXPECT_EQ(f.onceNotBoundary, 0);
-  EXPECT_EQ(f.boundaryInward, 0);
-  EXPECT_EQ(m.tetSubdomain.size(), m.tets.size());
-  EXPECT_EQ(m.boundaryPatch.size(), m.boundaryTriangles.size());
-}
-
 /// Boundary triangles whose vertices are not all on one of the two nested sheets.
 int trianglesSpanningSheets(const TetMesh& m, double innerRadius)
 {

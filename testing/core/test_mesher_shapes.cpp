@@ -30,14 +30,7 @@ void expectCriteriaMet(const TetMesh& m, const InputComplex& complex, const Crit
   EXPECT_FALSE(m.stats.hitVertexLimit);
   EXPECT_FALSE(m.stats.hitRoundLimit);
   EXPECT_EQ(m.stats.remainingBadElements, 0);
-  ASSERT_FALSE(m.tets.empty());
-  EXPECT_EQ(countNonPositiveTets(m), 0);
-  const FacetReport f = checkFacets(m);
-  EXPECT_EQ(f.overShared, 0);
-  EXPECT_EQ(f.duplicatedTets, 0);
-  EXPECT_EQ(f.boundaryNotOnce, 0);
-  EXPECT_EQ(f.onceNotBoundary, 0);
-  EXPECT_EQ(f.boundaryInward, 0);
+  expectValidMesh(m);
   if (manifold)
     EXPECT_EQ(countNonManifoldBoundaryVertices(m), 0);
 

@@ -15,18 +15,6 @@ using namespace isotet::testing;
 
 namespace {
 
-void expectValidMesh(const TetMesh& m)
-{
-  ASSERT_FALSE(m.tets.empty());
-  EXPECT_EQ(countNonPositiveTets(m), 0);
-  const FacetReport f = checkFacets(m);
-  EXPECT_EQ(f.overShared, 0);
-  EXPECT_EQ(f.duplicatedTets, 0);
-  EXPECT_EQ(f.boundaryNotOnce, 0);
-  EXPECT_EQ(f.onceNotBoundary, 0);
-  EXPECT_EQ(f.boundaryInward, 0);
-}
-
 double minDihedral(const TetMesh& m)
 {
   double lo = 180;
@@ -41,14 +29,6 @@ SurfaceInput transformed(SurfaceInput s, double scale, const Vec3& shift)
     p = shift + scale * p;
   return s;
 }
-
-class RecordingWarnings : public ProgressMonitor
-{
-public:
-  void progress(const std::string&, int, double) override {}
-  void warning(const std::string& message) override { warnings.push_back(message); }
-  std::vector<std::string> warnings;
-};
 
 } // namespace
 
@@ -148,7 +128,7 @@ TEST(Robustness, UnreachableCriteriaStopAtTheVertexBoundWithAWarning)
   criteria.approximationError = 1e-12;
   MeshOptions options;
   options.maxVertices = 800;
-  RecordingWarnings monitor;
+  RecordingMonitor monitor;
   const TetMesh m = generateMesh(complex, criteria, options, &monitor);
   EXPECT_TRUE(m.stats.hitVertexLimit);
   ASSERT_FALSE(monitor.warnings.empty());
