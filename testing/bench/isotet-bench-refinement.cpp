@@ -193,6 +193,12 @@ int main(int argc, char** argv)
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
+    if (a == "--help" || a == "-h")
+    {
+      std::printf("usage: isotet-bench-refinement [--size F] [--approx F] [--ratio S] [model.off ...]\n"
+                  "F: fractions of the bounding-box diagonal (defaults 0.05, 0.002); S: radius-edge bound (2)\n");
+      return 0;
+    }
     if ((a == "--size" || a == "--approx" || a == "--ratio") && i + 1 < argc)
       (a == "--size" ? sizeFraction : a == "--approx" ? approxFraction : ratio) = std::atof(argv[++i]);
     else
