@@ -257,6 +257,14 @@ bool FileExists(const std::string& path)
 }
 
 
+template <typename Reader>
+vtkSmartPointer<vtkAlgorithm> MakeReader(const std::string& path)
+{
+  auto reader = vtkSmartPointer<Reader>::New();
+  reader->SetFileName(path.c_str());
+  return reader;
+}
+
 vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path, MessageCollector& messages)
 {
   if (!FileExists(path))
@@ -269,35 +277,15 @@ vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path, MessageCollect
   }
   vtkSmartPointer<vtkAlgorithm> reader;
   if (ext == "stl")
-  {
-    auto stl = vtkSmartPointer<vtkSTLReader>::New();
-    stl->SetFileName(path.c_str());
-    reader = stl;
-  }
+    reader = MakeReader<vtkSTLReader>(path);
   else if (ext == "obj")
-  {
-    auto obj = vtkSmartPointer<vtkOBJReader>::New();
-    obj->SetFileName(path.c_str());
-    reader = obj;
-  }
+    reader = MakeReader<vtkOBJReader>(path);
   else if (ext == "ply")
-  {
-    auto ply = vtkSmartPointer<vtkPLYReader>::New();
-    ply->SetFileName(path.c_str());
-    reader = ply;
-  }
+    reader = MakeReader<vtkPLYReader>(path);
   else if (ext == "vtp")
-  {
-    auto vtp = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-    vtp->SetFileName(path.c_str());
-    reader = vtp;
-  }
+    reader = MakeReader<vtkXMLPolyDataReader>(path);
   else if (ext == "vtk")
-  {
-    auto legacy = vtkSmartPointer<vtkPolyDataReader>::New();
-    legacy->SetFileName(path.c_str());
-    reader = legacy;
-  }
+    reader = MakeReader<vtkPolyDataReader>(path);
   else
   {
     throw std::runtime_error(

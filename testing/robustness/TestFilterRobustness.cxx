@@ -132,6 +132,19 @@ vtkSmartPointer<vtkPolyData> readCorpusFile(const std::string& file)
   }
 }
 
+/// Runs the filter on `input`: its first error must contain `expected`, with no tets out.
+void expectRefused(vtkPolyData* input, const std::string& expected)
+{
+  vtkNew<vtkIsoTetMesher> mesher;
+  MessageLog log;
+  log.watch(mesher);
+  mesher->SetInputData(input);
+  mesher->Update();
+  ASSERT_FALSE(log.errors.empty());
+  EXPECT_NE(log.errors.front().find(expected), std::string::npos) << log.errors.front();
+  EXPECT_EQ(mesher->GetOutput()->GetNumberOfCells(), 0);
+}
+
 } // namespace
 
 TEST(FilterRobustness, EveryCorpusFileIsAnErrorNamingTheProblem)
@@ -145,14 +158,7 @@ TEST(FilterRobustness, EveryCorpusFileIsAnErrorNamingTheProblem)
       continue;
     if (c.file == "quads.off")
       continue; // the filter triangulates polygons (with a warning) instead of refusing them
-    vtkNew<vtkIsoTetMesher> mesher;
-    MessageLog log;
-    log.watch(mesher);
-    mesher->SetInputData(input);
-    mesher->Update();
-    ASSERT_FALSE(log.errors.empty());
-    EXPECT_NE(log.errors.front().find(c.expected), std::string::npos) << log.errors.front();
-    EXPECT_EQ(mesher->GetOutput()->GetNumberOfCells(), 0);
+    expectRefused(input, c.expected);
     ++filtered;
   }
   EXPECT_GE(filtered, 13);
@@ -164,14 +170,7 @@ TEST(FilterRobustness, NonFiniteCoordinatesAreAnError)
   {
     vtkSmartPointer<vtkPolyData> input = sphere();
     input->GetPoints()->SetPoint(5, 0.1, bad, 0.2);
-    vtkNew<vtkIsoTetMesher> mesher;
-    MessageLog log;
-    log.watch(mesher);
-    mesher->SetInputData(input);
-    mesher->Update();
-    ASSERT_FALSE(log.errors.empty());
-    EXPECT_NE(log.errors.front().find("non-finite coordinate: point 5"), std::string::npos) << log.errors.front();
-    EXPECT_EQ(mesher->GetOutput()->GetNumberOfCells(), 0);
+    expectRefused(input, "non-finite coordinate: point 5");
   }
 }
 
