@@ -31,11 +31,21 @@ if(ISOTET_PVBATCH AND MPIEXEC_EXECUTABLE)
   # Open MPI refuses root and more ranks than cores without these; set to "" elsewhere.
   set(ISOTET_MPIEXEC_PREFLAGS "--allow-run-as-root;--oversubscribe" CACHE STRING
     "mpiexec flags placed before -n for the MPI test")
+  set(parallel_reference "${CMAKE_CURRENT_BINARY_DIR}/parallel-serial-counts.txt")
+  add_test(NAME python.parallel_serial_reference
+    COMMAND "${ISOTET_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestIsoTetParallel.py" "${ISOTET_PLUGIN_FILE}"
+      --write-reference "${parallel_reference}")
+  set_tests_properties(python.parallel_serial_reference PROPERTIES
+    LABELS "python;mpi"
+    FIXTURES_SETUP parallel_reference
+    FAIL_REGULAR_EXPRESSION "${fail_on_errors}")
   add_test(NAME python.parallel_gather
-    COMMAND "${MPIEXEC_EXECUTABLE}" ${ISOTET_MPIEXEC_PREFLAGS} ${MPIEXEC_NUMPROC_FLAG} 2
-      "${ISOTET_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/TestIsoTetParallel.py" "${ISOTET_PLUGIN_FILE}")
+    COMMAND "${MPIEXEC_EXECUTABLE}" ${ISOTET_MPIEXEC_PREFLAGS} ${MPIEXEC_NUMPROC_FLAG} 3
+      "${ISOTET_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/TestIsoTetParallel.py" "${ISOTET_PLUGIN_FILE}"
+      --expect-reference "${parallel_reference}")
   set_tests_properties(python.parallel_gather PROPERTIES
     LABELS "python;mpi"
+    FIXTURES_REQUIRED parallel_reference
     FAIL_REGULAR_EXPRESSION "${fail_on_errors}")
 endif()
 
