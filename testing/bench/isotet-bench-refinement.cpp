@@ -218,7 +218,15 @@ int main(int argc, char** argv)
   for (const std::string& path : models)
   {
     Setup s;
-    s.surface = isotet::readSurfaceFile(path);
+    try
+    {
+      s.surface = isotet::readSurfaceFile(path);
+    }
+    catch (const std::exception& e)
+    {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      return 1;
+    }
     isotet::Vec3 lo = s.surface.points.front(), hi = lo;
     for (const auto& p : s.surface.points)
       for (int k = 0; k < 3; ++k)
