@@ -265,6 +265,22 @@ vtkSmartPointer<vtkAlgorithm> MakeReader(const std::string& path)
   return reader;
 }
 
+/// Runs a reader; its errors become "cannot read PATH: ...".
+vtkDataObject* RunReader(vtkAlgorithm* reader, const std::string& path, MessageCollector& messages)
+{
+  messages.Watch(reader);
+  reader->Update();
+  try
+  {
+    messages.ThrowIfError();
+  }
+  catch (const std::runtime_error& error)
+  {
+    throw std::runtime_error("cannot read " + path + ": " + error.what());
+  }
+  return reader->GetOutputDataObject(0);
+}
+
 vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path, MessageCollector& messages)
 {
   if (!FileExists(path))
@@ -291,17 +307,7 @@ vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path, MessageCollect
     throw std::runtime_error(
       "cannot read " + path + ": unknown extension (use .off .stl .obj .ply .vtp .vtk)");
   }
-  messages.Watch(reader);
-  reader->Update();
-  try
-  {
-    messages.ThrowIfError();
-  }
-  catch (const std::runtime_error& error)
-  {
-    throw std::runtime_error("cannot read " + path + ": " + error.what());
-  }
-  auto* surface = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
+  auto* surface = vtkPolyData::SafeDownCast(RunReader(reader, path, messages));
   if (!surface || surface->GetNumberOfPoints() == 0)
     throw std::runtime_error("cannot read " + path + ": no surface in the file");
   return surface;
@@ -312,30 +318,10 @@ vtkSmartPointer<vtkDataSet> ReadField(const std::string& path, MessageCollector&
 {
   if (!FileExists(path))
     throw std::runtime_error("cannot read " + path + ": no such file or not readable");
-  vtkSmartPointer<vtkAlgorithm> reader;
-  if (Extension(path) == "vtk")
-  {
-    auto legacy = vtkSmartPointer<vtkDataSetReader>::New();
-    legacy->SetFileName(path.c_str());
-    reader = legacy;
-  }
-  else
-  {
-    auto xml = vtkSmartPointer<vtkXMLGenericDataObjectReader>::New();
-    xml->SetFileName(path.c_str());
-    reader = xml;
-  }
-  messages.Watch(reader);
-  reader->Update();
-  try
-  {
-    messages.ThrowIfError();
-  }
-  catch (const std::runtime_error& error)
-  {
-    throw std::runtime_error("cannot read " + path + ": " + error.what());
-  }
-  auto* field = vtkDataSet::SafeDownCast(reader->GetOutputDataObject(0));
+  vtkSmartPointer<vtkAlgorithm> reader = Extension(path) == "vtk"
+    ? MakeReader<vtkDataSetReader>(path)
+    : MakeReader<vtkXMLGenericDataObjectReader>(path);
+  auto* field = vtkDataSet::SafeDownCast(RunReader(reader, path, messages));
   if (!field || field->GetNumberOfPoints() == 0)
     throw std::runtime_error("cannot read " + path + ": no dataset in the file");
   return field;
