@@ -6,6 +6,7 @@
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkIntArray.h"
+#include "vtkLongLongArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -48,6 +49,14 @@ vtkNew<vtkIntArray> MakeIntArray(const char* name, const std::vector<int>& value
 void AddFieldValue(vtkFieldData* fields, const char* name, int value)
 {
   auto array = MakeIntArray(name, 1, value);
+  fields->AddArray(array);
+}
+
+void AddFieldValue(vtkFieldData* fields, const char* name, long long value)
+{
+  vtkNew<vtkLongLongArray> array;
+  array->SetName(name);
+  array->InsertNextValue(value);
   fields->AddArray(array);
 }
 
@@ -112,6 +121,14 @@ void AddRunStatistics(const isotet::MeshStatistics& stats, vtkFieldData* fields)
   AddFieldValue(fields, "HitRoundLimit", stats.hitRoundLimit ? 1 : 0);
   AddFieldValue(fields, "Aborted", stats.aborted ? 1 : 0);
   AddFieldValue(fields, "RemainingBadElements", stats.remainingBadElements);
+  AddFieldValue(fields, "OptimizationPasses", stats.optimizationPasses);
+  AddFieldValue(fields, "VerticesMoved", static_cast<long long>(stats.verticesMoved));
+  AddFieldValue(fields, "LockedFraction", stats.lockedFraction);
+  AddFieldValue(fields, "SliversFound", stats.slivers);
+  AddFieldValue(fields, "SliversRemoved", stats.sliversRemoved);
+  AddFieldValue(fields, "SliversLeft", stats.sliversLeft);
+  AddFieldValue(fields, "PerturbationMoves", stats.perturbationMoves);
+  AddFieldValue(fields, "DroppedTets", stats.droppedTets);
 }
 
 /// Fixed-size cells as one connectivity array, without per-cell insertion.

@@ -92,6 +92,20 @@ isotet::Optimizer ToCoreOptimizer(int optimizer)
   }
 }
 
+int FromCoreOptimizer(isotet::Optimizer optimizer)
+{
+  switch (optimizer)
+  {
+    case isotet::Optimizer::NaturalODT:
+      return vtkIsoTetMesher::OPTIMIZER_NATURAL_ODT;
+    case isotet::Optimizer::Lloyd:
+      return vtkIsoTetMesher::OPTIMIZER_LLOYD;
+    case isotet::Optimizer::None:
+      break;
+  }
+  return vtkIsoTetMesher::OPTIMIZER_NONE;
+}
+
 const char* OptimizerName(int optimizer)
 {
   switch (optimizer)
@@ -109,6 +123,21 @@ const char* OptimizerName(int optimizer)
 
 vtkIsoTetMesher::vtkIsoTetMesher()
 {
+  // One source of truth for the meshing options' defaults: the core's.
+  const isotet::MeshOptions defaults;
+  this->MaxVertices = defaults.maxVertices;
+  this->MaxRounds = defaults.maxRounds;
+  this->Seed = static_cast<int>(defaults.seed);
+  this->Optimizer = FromCoreOptimizer(defaults.optimizer);
+  this->OptimizationIterations = defaults.optimizationIterations;
+  this->FinalOptimizationIterations = defaults.finalOptimizationIterations;
+  this->LockingInterval[0] = defaults.lockingMin;
+  this->LockingInterval[1] = defaults.lockingMax;
+  this->SizingGradation = defaults.sizingGradation;
+  this->PerturbSlivers = defaults.perturbSlivers;
+  this->SliverBound = defaults.sliverBound;
+  this->MaxPerturbationRounds = defaults.maxPerturbationRounds;
+
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(3);
   // Optional arrays: "None" keeps an unset selection from logging errors in ParaView.
@@ -188,6 +217,16 @@ isotet::ScalarField FieldFromArray(vtkDataSet* field, const char* name, const ch
     std::string(role) + " has no point or cell array named '" + name + "'");
 }
 
+void RequireValidLockingInterval(const double interval[2])
+{
+  if (interval[0] >= 0 && interval[0] < interval[1] && interval[1] <= 180)
+    return;
+  std::ostringstream message;
+  message << "LockingInterval (" << interval[0] << ", " << interval[1]
+          << ") is invalid: it must satisfy 0 <= min < max <= 180 degrees";
+  throw std::invalid_argument(message.str());
+}
+
 } // namespace
 
 isotet::SurfaceInput vtkIsoTetMesher::ConvertSurface(
@@ -225,7 +264,14 @@ isotet::MeshOptions vtkIsoTetMesher::MakeMeshOptions() const
 {
   isotet::MeshOptions options;
   options.optimizer = ToCoreOptimizer(this->Optimizer);
+  options.optimizationIterations = this->OptimizationIterations;
+  options.finalOptimizationIterations = this->FinalOptimizationIterations;
+  options.lockingMin = this->LockingInterval[0];
+  options.lockingMax = this->LockingInterval[1];
+  options.sizingGradation = this->SizingGradation;
   options.perturbSlivers = this->PerturbSlivers;
+  options.sliverBound = this->SliverBound;
+  options.maxPerturbationRounds = this->MaxPerturbationRounds;
   options.maxVertices = this->MaxVertices;
   options.maxRounds = this->MaxRounds;
   options.seed = static_cast<unsigned>(this->Seed);
@@ -282,6 +328,9 @@ int vtkIsoTetMesher::RequestData(
       return 1;
     }
 
+    // vtkSetVector2Macro cannot clamp a pair against itself: checked here, after the
+    // analysis, so that Surface Features is still filled.
+    RequireValidLockingInterval(this->LockingInterval);
     isotet::Criteria criteria = this->MakeCriteria();
     if (field)
     {
@@ -340,7 +389,14 @@ void vtkIsoTetMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxRounds: " << this->MaxRounds << "\n";
   os << indent << "Seed: " << this->Seed << "\n";
   os << indent << "Optimizer: " << OptimizerName(this->Optimizer) << "\n";
+  os << indent << "OptimizationIterations: " << this->OptimizationIterations << "\n";
+  os << indent << "FinalOptimizationIterations: " << this->FinalOptimizationIterations << "\n";
+  os << indent << "LockingInterval: " << this->LockingInterval[0] << " "
+     << this->LockingInterval[1] << "\n";
+  os << indent << "SizingGradation: " << this->SizingGradation << "\n";
   os << indent << "PerturbSlivers: " << this->PerturbSlivers << "\n";
+  os << indent << "SliverBound: " << this->SliverBound << "\n";
+  os << indent << "MaxPerturbationRounds: " << this->MaxPerturbationRounds << "\n";
   os << indent << "GenerateMesh: " << this->GenerateMesh << "\n";
   os << indent << "SizingArrayName: " << (this->SizingArrayName ? this->SizingArrayName : "(none)")
      << "\n";

@@ -133,6 +133,9 @@ public:
   vtkGetMacro(Seed, int);
   ///@}
 
+  // The defaults of the optimization and perturbation properties, and of MaxVertices,
+  // MaxRounds and Seed, are those of a default-constructed isotet::MeshOptions.
+
   ///@{
   /** Optimization interleaved with refinement. Default Natural ODT (the paper's). */
   vtkSetClampMacro(Optimizer, int, OPTIMIZER_NONE, OPTIMIZER_LLOYD);
@@ -143,10 +146,53 @@ public:
   ///@}
 
   ///@{
+  /** Optimizer passes after each refinement batch (Algorithm 1). Default 1. */
+  vtkSetClampMacro(OptimizationIterations, int, 0, 100);
+  vtkGetMacro(OptimizationIterations, int);
+  ///@}
+
+  ///@{
+  /**
+   * Optimizer passes once the criteria hold (again after each re-refinement of what they
+   * broke); fewer when the moves become tiny. Default 30.
+   */
+  vtkSetClampMacro(FinalOptimizationIterations, int, 0, 1000);
+  vtkGetMacro(FinalOptimizationIterations, int);
+  ///@}
+
+  ///@{
+  /**
+   * Dihedral angles (degrees, min then max) of an "excellent" tetrahedron (paper 2.7): the
+   * optimizer locks a vertex whose tetrahedra are all excellent. Default 45 95. Must
+   * satisfy 0 <= min < max <= 180; otherwise meshing reports an error.
+   */
+  vtkSetVector2Macro(LockingInterval, double);
+  vtkGetVector2Macro(LockingInterval, double);
+  ///@}
+
+  ///@{
+  /** K of the K-Lipschitz sizing that Natural ODT optimizes for (paper 2.5). Default 1. */
+  vtkSetClampMacro(SizingGradation, double, 0.1, 10.0);
+  vtkGetMacro(SizingGradation, double);
+  ///@}
+
+  ///@{
   /** Perturb vertices of slivers after refinement (paper 2.6). Default on. */
   vtkSetMacro(PerturbSlivers, bool);
   vtkGetMacro(PerturbSlivers, bool);
   vtkBooleanMacro(PerturbSlivers, bool);
+  ///@}
+
+  ///@{
+  /** A tetrahedron with a dihedral angle under this bound (degrees) is a sliver. Default 20. */
+  vtkSetClampMacro(SliverBound, double, 0.0, 60.0);
+  vtkGetMacro(SliverBound, double);
+  ///@}
+
+  ///@{
+  /** Passes of the perturbation over the slivers left. Default 20. */
+  vtkSetClampMacro(MaxPerturbationRounds, int, 0, 1000);
+  vtkGetMacro(MaxPerturbationRounds, int);
   ///@}
 
   ///@{
@@ -195,13 +241,18 @@ protected:
   bool PreserveTopology = false;
   bool ManifoldBoundary = false;
   double FeatureAngle = 60;
-  int MaxVertices = 1000000;
-  int MaxRounds = 10000;
-  int Seed = 0;
-  // Refinement only until NODT and sliver perturbation land in the core, which
-  // reports "not implemented yet" for them.
-  int Optimizer = OPTIMIZER_NONE;
-  bool PerturbSlivers = false;
+  // Set by the constructor from isotet::MeshOptions' defaults.
+  int MaxVertices;
+  int MaxRounds;
+  int Seed;
+  int Optimizer;
+  int OptimizationIterations;
+  int FinalOptimizationIterations;
+  double LockingInterval[2];
+  double SizingGradation;
+  bool PerturbSlivers;
+  double SliverBound;
+  int MaxPerturbationRounds;
   bool GenerateMesh = true;
   char* SizingArrayName = nullptr;
   char* ApproximationArrayName = nullptr;

@@ -181,7 +181,7 @@
       </StringVectorProperty>
 
       <IntVectorProperty name="Optimizer" command="SetOptimizer" number_of_elements="1"
-        default_values="0">
+        default_values="1">
         <EnumerationDomain name="enum">
           <Entry value="0" text="None" />
           <Entry value="1" text="Natural ODT" />
@@ -190,18 +190,103 @@
         <Documentation>
           Vertex optimization interleaved with refinement. Natural ODT (the paper's) moves
           vertices to improve tetrahedra and boundary facets; Lloyd moves them to the
-          centroids of their Voronoi cells; None refines only. This release refines only:
-          Natural ODT and Lloyd report "not implemented yet".
+          centroids of their Voronoi cells; None refines only.
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="OptimizationIterations" label="Optimization Iterations"
+        command="SetOptimizationIterations" number_of_elements="1" default_values="1">
+        <IntRangeDomain name="range" min="0" max="100" />
+        <Documentation>
+          Optimizer passes after each refinement batch. 0: optimize only once the criteria
+          hold (Final Optimization Iterations).
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="Optimizer" value="0" inverse="1" />
+        </Hints>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="FinalOptimizationIterations"
+        label="Final Optimization Iterations" command="SetFinalOptimizationIterations"
+        number_of_elements="1" default_values="30">
+        <IntRangeDomain name="range" min="0" max="1000" />
+        <Documentation>
+          Optimizer passes once the refinement criteria hold (again if refinement has to
+          repair what they broke); the optimizer stops earlier when its vertex moves become
+          tiny.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="Optimizer" value="0" inverse="1" />
+        </Hints>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="LockingInterval" label="Locking Interval"
+        command="SetLockingInterval" number_of_elements="2" default_values="45 95"
+        panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0 0" max="180 180" />
+        <Documentation>
+          Dihedral angles (degrees: minimum, then maximum) of an "excellent" tetrahedron.
+          The optimizer no longer moves a vertex whose tetrahedra are all excellent, which
+          saves time on the parts of the mesh that are already good. The minimum must be
+          below the maximum; otherwise meshing reports an error.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="Optimizer" value="0" inverse="1" />
+        </Hints>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="SizingGradation" label="Sizing Gradation"
+        command="SetSizingGradation" number_of_elements="1" default_values="1"
+        panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.1" max="10" />
+        <Documentation>
+          K of the K-Lipschitz sizing function that Natural ODT optimizes for: how fast the
+          target edge length may change with distance. Used by the optimizer only, not by
+          the refinement criteria.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="Optimizer" value="0" inverse="1" />
+        </Hints>
+      </DoubleVectorProperty>
+
       <IntVectorProperty name="PerturbSlivers" label="Perturb Slivers"
-        command="SetPerturbSlivers" number_of_elements="1" default_values="0">
+        command="SetPerturbSlivers" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool" />
         <Documentation>
-          After refinement, move vertices of slivers (flat tetrahedra) along the circumradius
-          and volume gradients, accepting moves that reduce the slivers around them.
+          After refinement and optimization, move vertices of slivers (flat tetrahedra)
+          along the circumradius and volume gradients, accepting moves that reduce the
+          slivers around them.
         </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="SliverBound" label="Sliver Bound"
+        command="SetSliverBound" number_of_elements="1" default_values="20">
+        <DoubleRangeDomain name="range" min="0" max="60" />
+        <Documentation>
+          A tetrahedron with a dihedral angle under this bound (degrees) is a sliver, which
+          the perturbation tries to remove. Higher bounds ask for more and take longer.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="PerturbSlivers" value="0" inverse="1" />
+        </Hints>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="MaxPerturbationRounds" label="Max Perturbation Rounds"
+        command="SetMaxPerturbationRounds" number_of_elements="1" default_values="20"
+        panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1000" />
+        <Documentation>
+          The perturbation passes over the slivers left at most this many times.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="PerturbSlivers" value="0" inverse="1" />
+        </Hints>
       </IntVectorProperty>
 
       <IntVectorProperty name="MaxVertices" label="Max Vertices"
@@ -265,9 +350,15 @@
       </PropertyGroup>
       <PropertyGroup label="Optimization">
         <Property name="Optimizer" />
+        <Property name="OptimizationIterations" />
+        <Property name="FinalOptimizationIterations" />
+        <Property name="LockingInterval" />
+        <Property name="SizingGradation" />
       </PropertyGroup>
       <PropertyGroup label="Sliver removal">
         <Property name="PerturbSlivers" />
+        <Property name="SliverBound" />
+        <Property name="MaxPerturbationRounds" />
       </PropertyGroup>
       <PropertyGroup label="Limits">
         <Property name="MaxVertices" />

@@ -2,11 +2,15 @@
 add_executable(TestIsoTetMesher TestIsoTetMesher.cxx)
 target_link_libraries(TestIsoTetMesher PRIVATE
   IsoTet::Filters
+  IsoTet::Core
   VTK::CommonCore
   VTK::CommonDataModel
   VTK::FiltersCore
   VTK::FiltersSources
   GTest::gtest_main)
+# The filter's defaults are checked against the plugin's XML.
+target_compile_definitions(TestIsoTetMesher PRIVATE
+  ISOTET_XML_FILE="${PROJECT_SOURCE_DIR}/xml/IsoTetMesher.xml")
 gtest_discover_tests(TestIsoTetMesher TEST_PREFIX "filters." DISCOVERY_TIMEOUT 120
   PROPERTIES LABELS filters)
 

@@ -2,6 +2,8 @@
 // handling, and (when the core mesher runs) the Tetrahedra and Boundary outputs.
 #include "vtkIsoTetMesher.h"
 
+#include "isotet/Mesher.h"
+
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -30,6 +32,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -74,10 +80,16 @@ private:
   vtkNew<vtkCallbackCommand> Callback;
 };
 
-int FieldValue(vtkPolyData* features, const char* name)
+int FieldValue(vtkDataObject* data, const char* name)
 {
-  vtkDataArray* array = features->GetFieldData()->GetArray(name);
+  vtkDataArray* array = data->GetFieldData()->GetArray(name);
   return array ? static_cast<int>(array->GetTuple1(0)) : -1000;
+}
+
+double FieldNumber(vtkDataObject* data, const char* name)
+{
+  vtkDataArray* array = data->GetFieldData()->GetArray(name);
+  return array ? array->GetTuple1(0) : -1000;
 }
 
 /// A closed cube: vtkCubeSource's faces share no points until merged.
@@ -473,10 +485,137 @@ TEST(IsoTetMesherProperties, SettersClampToTheirRanges)
   EXPECT_EQ(mesher->GetOptimizer(), vtkIsoTetMesher::OPTIMIZER_LLOYD);
   mesher->SetTetShapeBound(0.1);
   EXPECT_EQ(mesher->GetTetShapeBound(), 1);
+  mesher->SetOptimizationIterations(500);
+  EXPECT_EQ(mesher->GetOptimizationIterations(), 100);
+  mesher->SetFinalOptimizationIterations(-1);
+  EXPECT_EQ(mesher->GetFinalOptimizationIterations(), 0);
+  mesher->SetSizingGradation(0);
+  EXPECT_EQ(mesher->GetSizingGradation(), 0.1);
+  mesher->SetSliverBound(90);
+  EXPECT_EQ(mesher->GetSliverBound(), 60);
+  mesher->SetMaxPerturbationRounds(5000);
+  EXPECT_EQ(mesher->GetMaxPerturbationRounds(), 1000);
+  mesher->SetLockingInterval(30, 120);
+  EXPECT_EQ(mesher->GetLockingInterval()[0], 30);
+  EXPECT_EQ(mesher->GetLockingInterval()[1], 120);
   std::ostringstream printed;
   mesher->Print(printed);
   EXPECT_NE(printed.str().find("MaxEdgeLength: 0 (automatic)"), std::string::npos);
   EXPECT_NE(printed.str().find("Optimizer: Lloyd"), std::string::npos);
+  for (const char* line : { "OptimizationIterations: 100", "FinalOptimizationIterations: 0",
+         "LockingInterval: 30 120", "SizingGradation: 0.1", "SliverBound: 60",
+         "MaxPerturbationRounds: 1000" })
+    EXPECT_NE(printed.str().find(line), std::string::npos) << line << "\n" << printed.str();
+}
+
+TEST(IsoTetMesherProperties, DefaultsAreTheCoresMeshOptions)
+{
+  const isotet::MeshOptions core;
+  vtkNew<vtkIsoTetMesher> mesher;
+  EXPECT_EQ(mesher->GetOptimizer(), vtkIsoTetMesher::OPTIMIZER_NATURAL_ODT);
+  EXPECT_EQ(core.optimizer, isotet::Optimizer::NaturalODT);
+  EXPECT_TRUE(mesher->GetPerturbSlivers());
+  EXPECT_EQ(mesher->GetPerturbSlivers(), core.perturbSlivers);
+  EXPECT_EQ(mesher->GetOptimizationIterations(), core.optimizationIterations);
+  EXPECT_EQ(mesher->GetFinalOptimizationIterations(), core.finalOptimizationIterations);
+  EXPECT_EQ(mesher->GetLockingInterval()[0], core.lockingMin);
+  EXPECT_EQ(mesher->GetLockingInterval()[1], core.lockingMax);
+  EXPECT_EQ(mesher->GetSizingGradation(), core.sizingGradation);
+  EXPECT_EQ(mesher->GetSliverBound(), core.sliverBound);
+  EXPECT_EQ(mesher->GetMaxPerturbationRounds(), core.maxPerturbationRounds);
+  EXPECT_EQ(mesher->GetMaxVertices(), core.maxVertices);
+  EXPECT_EQ(mesher->GetMaxRounds(), core.maxRounds);
+  EXPECT_EQ(mesher->GetSeed(), static_cast<int>(core.seed));
+}
+
+namespace
+{
+/// The default_values of the XML property `name` (in its start tag), or nothing.
+std::vector<double> XmlDefaults(const std::string& xml, const std::string& name)
+{
+  const size_t at = xml.find("name=\"" + name + "\"");
+  if (at == std::string::npos)
+    return {};
+  const size_t tagEnd = xml.find('>', at);
+  const std::string key = "default_values=\"";
+  const size_t values = xml.find(key, at);
+  if (values == std::string::npos || values > tagEnd)
+    return {};
+  std::istringstream text(xml.substr(values + key.size(), xml.find('"', values + key.size()) -
+      values - key.size()));
+  std::vector<double> result;
+  for (double v; text >> v;)
+    result.push_back(v);
+  return result;
+}
+} // namespace
+
+TEST(IsoTetMesherProperties, ParaViewXmlDefaultsAreTheFiltersDefaults)
+{
+  std::ifstream file(ISOTET_XML_FILE);
+  ASSERT_TRUE(file) << ISOTET_XML_FILE;
+  const std::string xml((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  vtkNew<vtkIsoTetMesher> m;
+  using Values = std::vector<double>;
+  const std::map<std::string, Values> filter = {
+    { "MaxEdgeLength", { m->GetMaxEdgeLength() } },
+    { "ApproximationError", { m->GetApproximationError() } },
+    { "FacetShapeBound", { m->GetFacetShapeBound() } },
+    { "TetShapeBound", { m->GetTetShapeBound() } },
+    { "PreserveTopology", { double(m->GetPreserveTopology()) } },
+    { "ManifoldBoundary", { double(m->GetManifoldBoundary()) } },
+    { "FeatureAngle", { m->GetFeatureAngle() } },
+    { "Optimizer", { double(m->GetOptimizer()) } },
+    { "OptimizationIterations", { double(m->GetOptimizationIterations()) } },
+    { "FinalOptimizationIterations", { double(m->GetFinalOptimizationIterations()) } },
+    { "LockingInterval", { m->GetLockingInterval()[0], m->GetLockingInterval()[1] } },
+    { "SizingGradation", { m->GetSizingGradation() } },
+    { "PerturbSlivers", { double(m->GetPerturbSlivers()) } },
+    { "SliverBound", { m->GetSliverBound() } },
+    { "MaxPerturbationRounds", { double(m->GetMaxPerturbationRounds()) } },
+    { "MaxVertices", { double(m->GetMaxVertices()) } },
+    { "MaxRounds", { double(m->GetMaxRounds()) } },
+    { "Seed", { double(m->GetSeed()) } },
+    { "GenerateMesh", { double(m->GetGenerateMesh()) } },
+  };
+  for (const auto& [name, values] : filter)
+    EXPECT_EQ(XmlDefaults(xml, name), values) << name;
+}
+
+TEST(IsoTetMesherErrors, InvalidLockingIntervalIsAnErrorButFeaturesRemain)
+{
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double invalid[][2] = { { 95, 45 }, { 45, 45 }, { -1, 95 }, { 45, 181 }, { nan, 95 } };
+  vtkNew<vtkIsoTetMesher> mesher;
+  MessageLog log(mesher);
+  mesher->SetInputData(Sphere());
+  mesher->SetMaxEdgeLength(0.3);
+  mesher->SetOptimizerToNone();
+  mesher->SetPerturbSlivers(false);
+  size_t errors = 0;
+  for (const auto& interval : invalid)
+  {
+    SCOPED_TRACE(std::to_string(interval[0]) + " " + std::to_string(interval[1]));
+    mesher->SetLockingInterval(interval[0], interval[1]);
+    mesher->Update();
+    ASSERT_EQ(log.Errors.size(), ++errors) << MessageLog::Join(log.Errors);
+    EXPECT_NE(log.Errors.back().find("LockingInterval"), std::string::npos) << log.Errors.back();
+    EXPECT_NE(log.Errors.back().find("0 <= min < max <= 180"), std::string::npos)
+      << log.Errors.back();
+    EXPECT_EQ(mesher->GetOutput()->GetNumberOfCells(), 0);
+    EXPECT_EQ(mesher->GetBoundaryOutput()->GetNumberOfCells(), 0);
+    EXPECT_EQ(FieldValue(mesher->GetSurfaceFeaturesOutput(), "Patches"), 1);
+  }
+  // Analysis only never needs the interval.
+  mesher->SetGenerateMesh(false);
+  mesher->Update();
+  EXPECT_EQ(log.Errors.size(), errors) << MessageLog::Join(log.Errors);
+  // A valid interval again: meshing recovers.
+  mesher->SetGenerateMesh(true);
+  mesher->SetLockingInterval(0, 180);
+  mesher->Update();
+  EXPECT_EQ(log.Errors.size(), errors) << MessageLog::Join(log.Errors);
+  EXPECT_GT(mesher->GetOutput()->GetNumberOfCells(), 0);
 }
 
 // Meshing proper: needs a working core mesher.
@@ -632,4 +771,127 @@ TEST(IsoTetMesherMesh, AbortAfterTheFirstRoundStopsWithoutCrashing)
   EXPECT_LT(seconds, 20.0);
   // The aborted run must not have refined to the requested size.
   EXPECT_LT(mesher->GetOutput()->GetNumberOfPoints(), 20000);
+}
+
+TEST(IsoTetMesherMesh, RefinementOnlyOptionsStillMeshAndReportEveryStatistic)
+{
+  vtkNew<vtkIsoTetMesher> mesher;
+  MessageLog log(mesher);
+  mesher->SetInputData(Sphere(24));
+  mesher->SetMaxEdgeLength(0.3);
+  mesher->SetOptimizerToNone();
+  mesher->SetOptimizationIterations(0);
+  mesher->SetFinalOptimizationIterations(0);
+  mesher->SetPerturbSlivers(false);
+  mesher->Update();
+  ASSERT_TRUE(log.Errors.empty()) << MessageLog::Join(log.Errors);
+  vtkUnstructuredGrid* tets = mesher->GetOutput();
+  ASSERT_GT(tets->GetNumberOfCells(), 0);
+  for (const char* name : { "OptimizationPasses", "VerticesMoved", "LockedFraction",
+         "SliversFound", "SliversRemoved", "SliversLeft", "PerturbationMoves", "DroppedTets",
+         "SecondsOptimization", "SecondsPerturbation" })
+  {
+    vtkDataArray* array = tets->GetFieldData()->GetArray(name);
+    ASSERT_TRUE(array) << name;
+    EXPECT_EQ(array->GetNumberOfTuples(), 1) << name;
+  }
+  EXPECT_EQ(FieldValue(tets, "OptimizationPasses"), 0);
+  EXPECT_EQ(FieldValue(tets, "VerticesMoved"), 0);
+  EXPECT_EQ(FieldValue(tets, "PerturbationMoves"), 0);
+  EXPECT_EQ(FieldValue(tets, "SliversRemoved"), 0);
+}
+
+// Optimization and perturbation: need the core's optimizer and sliver perturbation.
+
+namespace
+{
+/// The Tetrahedra output of the sphere meshed at edge length 0.3 with `configure` applied.
+vtkSmartPointer<vtkUnstructuredGrid> MeshSphere(
+  const std::function<void(vtkIsoTetMesher*)>& configure, std::vector<std::string>* progress = nullptr)
+{
+  vtkNew<vtkIsoTetMesher> mesher;
+  MessageLog log(mesher);
+  vtkNew<vtkCallbackCommand> onProgress;
+  onProgress->SetClientData(progress);
+  onProgress->SetCallback([](vtkObject* caller, unsigned long, void* texts, void*) {
+    const char* text = static_cast<vtkIsoTetMesher*>(caller)->GetProgressText();
+    static_cast<std::vector<std::string>*>(texts)->push_back(text ? text : "");
+  });
+  if (progress)
+    mesher->AddObserver(vtkCommand::ProgressEvent, onProgress);
+  mesher->SetInputData(Sphere(24));
+  mesher->SetMaxEdgeLength(0.3);
+  configure(mesher);
+  mesher->Update();
+  EXPECT_TRUE(log.Errors.empty()) << MessageLog::Join(log.Errors);
+  vtkSmartPointer<vtkUnstructuredGrid> result = mesher->GetOutput();
+  EXPECT_GT(result->GetNumberOfCells(), 0);
+  return result;
+}
+} // namespace
+
+TEST(IsoTetMesherOptimization, DefaultsOptimizeAndPerturbWithPhaseNames)
+{
+  std::vector<std::string> texts;
+  auto tets = MeshSphere([](vtkIsoTetMesher*) {}, &texts);
+  EXPECT_GE(FieldValue(tets, "OptimizationPasses"), 1);
+  EXPECT_GE(FieldValue(tets, "SliversFound"), 0);
+  EXPECT_LE(FieldValue(tets, "SliversLeft"), FieldValue(tets, "SliversFound"));
+  EXPECT_TRUE(MessageLog::Contains(texts, "IsoTet: optimization")) << MessageLog::Join(texts);
+  EXPECT_TRUE(MessageLog::Contains(texts, "IsoTet: perturbation")) << MessageLog::Join(texts);
+}
+
+TEST(IsoTetMesherOptimization, IterationCountsReachTheCore)
+{
+  auto none = MeshSphere([](vtkIsoTetMesher* m) {
+    m->SetOptimizerToNaturalODT();
+    m->SetOptimizationIterations(0);
+    m->SetFinalOptimizationIterations(0);
+    m->SetPerturbSlivers(false);
+  });
+  EXPECT_EQ(FieldValue(none, "OptimizationPasses"), 0);
+  EXPECT_EQ(FieldValue(none, "VerticesMoved"), 0);
+  auto two = MeshSphere([](vtkIsoTetMesher* m) {
+    m->SetOptimizerToNaturalODT();
+    m->SetOptimizationIterations(0);
+    m->SetFinalOptimizationIterations(2);
+    m->SetPerturbSlivers(false);
+  });
+  // No interleaved passes: every pass is a final one.
+  EXPECT_GE(FieldValue(two, "OptimizationPasses"), 1);
+}
+
+TEST(IsoTetMesherOptimization, LockingIntervalReachesTheCore)
+{
+  auto lockingInterval = [](double low, double high) {
+    return [=](vtkIsoTetMesher* m) {
+      m->SetOptimizerToNaturalODT();
+      m->SetOptimizationIterations(0);
+      m->SetFinalOptimizationIterations(1);
+      m->SetPerturbSlivers(false);
+      m->SetLockingInterval(low, high);
+    };
+  };
+  // Every tet is excellent in [0, 180]; none is in [0, 0.001].
+  EXPECT_EQ(FieldNumber(MeshSphere(lockingInterval(0, 180)), "LockedFraction"), 1.0);
+  EXPECT_EQ(FieldNumber(MeshSphere(lockingInterval(0, 0.001)), "LockedFraction"), 0.0);
+}
+
+TEST(IsoTetMesherOptimization, PerturbationOptionsReachTheCore)
+{
+  auto noRounds = MeshSphere([](vtkIsoTetMesher* m) {
+    m->SetOptimizerToNone();
+    m->SetPerturbSlivers(true);
+    m->SetMaxPerturbationRounds(0);
+  });
+  EXPECT_EQ(FieldValue(noRounds, "PerturbationMoves"), 0);
+  EXPECT_EQ(FieldValue(noRounds, "SliversRemoved"), 0);
+  // No dihedral angle is under 0 degrees: no slivers.
+  auto noBound = MeshSphere([](vtkIsoTetMesher* m) {
+    m->SetOptimizerToNone();
+    m->SetPerturbSlivers(true);
+    m->SetSliverBound(0);
+  });
+  EXPECT_EQ(FieldValue(noBound, "SliversFound"), 0);
+  EXPECT_EQ(FieldValue(noBound, "PerturbationMoves"), 0);
 }

@@ -32,6 +32,11 @@ mesher = IsotropicTetMesher(Input=sphere)
 check(abs(mesher.MaxEdgeLength - 0.1) < 1e-9, "MaxEdgeLength default %s" % mesher.MaxEdgeLength)
 check(abs(mesher.ApproximationError - 0.004) < 1e-9,
       "ApproximationError default %s" % mesher.ApproximationError)
+# The paper's pipeline by default (the filter test checks every XML default against the
+# filter's).
+check(mesher.Optimizer == "Natural ODT", "Optimizer default %s" % mesher.Optimizer)
+check(mesher.PerturbSlivers == 1, "PerturbSlivers default %s" % mesher.PerturbSlivers)
+check(list(mesher.LockingInterval) == [45, 95], "LockingInterval default %s" % mesher.LockingInterval)
 names = [mesher.SMProxy.GetOutputPortName(i) for i in range(3)]
 check(names == ["Tetrahedra", "Boundary", "Surface Features"], "output ports: %s" % names)
 
@@ -49,8 +54,16 @@ check(servermanager.Fetch(mesher, idx=0).GetNumberOfCells() == 0,
 # Meshing.
 mesher.GenerateMesh = 1
 mesher.MaxEdgeLength = 0.3
+# Refinement only, for speed; the optimization and perturbation properties still reach
+# the filter (a wrong command would log an error).
 mesher.Optimizer = "None"
 mesher.PerturbSlivers = 0
+mesher.OptimizationIterations = 0
+mesher.FinalOptimizationIterations = 5
+mesher.LockingInterval = [40, 100]
+mesher.SizingGradation = 2
+mesher.SliverBound = 10
+mesher.MaxPerturbationRounds = 3
 mesher.UpdatePipeline()
 tets = servermanager.Fetch(mesher, idx=0)
 check(tets.GetNumberOfCells() > 0, "no tetrahedra")
@@ -60,6 +73,10 @@ for name in ("SubdomainId", "MinDihedralAngle", "MaxDihedralAngle", "RadiusEdgeR
     check(tets.GetCellData().GetArray(name) is not None, "Tetrahedra lacks cell array %s" % name)
 for name in ("Dimension", "FeatureIndex"):
     check(tets.GetPointData().GetArray(name) is not None, "Tetrahedra lacks point array %s" % name)
+for name in ("OptimizationPasses", "VerticesMoved", "LockedFraction", "SliversFound",
+             "SliversRemoved", "SliversLeft", "PerturbationMoves", "DroppedTets"):
+    field_value(tets, name)
+check(field_value(tets, "OptimizationPasses") == 0, "Optimizer None ran optimizer passes")
 boundary = servermanager.Fetch(mesher, idx=1)
 check(boundary.GetNumberOfPolys() > 0, "empty Boundary output")
 check(boundary.GetCellData().GetArray("PatchId") is not None, "Boundary lacks PatchId")
