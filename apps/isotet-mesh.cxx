@@ -36,6 +36,7 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -46,17 +47,51 @@ namespace
 const char* const Usage =
   "usage: isotet-mesh INPUT -o OUTPUT.vtu [--size L] [--approx E] [--facet-ratio S]\n"
   "         [--tet-ratio S] [--feature-angle DEG] [--optimizer nodt|lloyd|none]\n"
-  "         [--perturb|--no-perturb] [--topology] [--manifold] [--seed N] [--max-vertices N]\n"
-  "         [--analyze-only] [--features OUT.vtp] [--quiet]\n"
+  "         [--opt-iterations N] [--final-opt-iterations N] [--locking MIN MAX]\n"
+  "         [--sizing-gradation K] [--perturb|--no-perturb] [--sliver-bound DEG]\n"
+  "         [--max-perturbation-rounds N] [--topology] [--manifold] [--seed N]\n"
+  "         [--max-vertices N] [--analyze-only] [--features OUT.vtp] [--quiet]\n"
   "         [--sizing-field FIELD --sizing-array NAME [--approx-array NAME]]\n"
   "         [--no-timings]\n"
-  "This release refines only: --optimizer none is the default, nodt and lloyd report\n"
-  "'not implemented yet', and so does --perturb.\n"
+  "Refinement is interleaved with --optimizer (Natural ODT by default), --opt-iterations\n"
+  "passes after each batch and up to --final-opt-iterations at the end; vertices whose\n"
+  "tets all have dihedral angles in --locking MIN MAX degrees stay put. Then up to\n"
+  "--max-perturbation-rounds passes of sliver perturbation remove tets with a dihedral\n"
+  "angle under --sliver-bound degrees (--no-perturb: none).\n"
   "--no-timings leaves the Seconds* arrays out of OUTPUT, which is then bit-identical\n"
   "for the same input, options and seed.\n"
   "INPUT: .off .stl .obj .ply .vtp .vtk (polygonal surface; lines tag sharp edges)\n"
   "FIELD: any VTK dataset (.vti .vtu .vtp .vts .vtr .vtk) whose point or cell arrays give\n"
   "       the local maximum edge length (--sizing-array) and approximation error\n";
+
+const char* OptimizerFlag(int optimizer)
+{
+  switch (optimizer)
+  {
+    case vtkIsoTetMesher::OPTIMIZER_NATURAL_ODT:
+      return "nodt";
+    case vtkIsoTetMesher::OPTIMIZER_LLOYD:
+      return "lloyd";
+    default:
+      return "none";
+  }
+}
+
+/// The usage, then the defaults of the optimization and perturbation flags: the filter's.
+void PrintUsage()
+{
+  vtkNew<vtkIsoTetMesher> defaults;
+  std::cout << Usage << "defaults: --optimizer " << OptimizerFlag(defaults->GetOptimizer())
+            << " --opt-iterations " << defaults->GetOptimizationIterations()
+            << " --final-opt-iterations " << defaults->GetFinalOptimizationIterations()
+            << "\n          --locking " << defaults->GetLockingInterval()[0] << " "
+            << defaults->GetLockingInterval()[1] << " --sizing-gradation "
+            << defaults->GetSizingGradation() << " "
+            << (defaults->GetPerturbSlivers() ? "--perturb" : "--no-perturb")
+            << " --sliver-bound " << defaults->GetSliverBound()
+            << "\n          --max-perturbation-rounds " << defaults->GetMaxPerturbationRounds()
+            << "\n";
+}
 
 struct Arguments
 {
@@ -71,9 +106,15 @@ struct Arguments
   double facetRatio = 2;
   double tetRatio = 2;
   double featureAngle = 60;
-  // Refinement only until NODT and sliver perturbation land in the core.
-  int optimizer = vtkIsoTetMesher::OPTIMIZER_NONE;
+  // Optimization and perturbation: the filter's defaults (ParseArguments).
+  int optimizer = 0;
+  int optIterations = 0;
+  int finalOptIterations = 0;
+  double locking[2] = { 0, 0 };
+  double sizingGradation = 0;
   bool perturb = false;
+  double sliverBound = 0;
+  int maxPerturbationRounds = 0;
   bool timings = true;
   bool topology = false;
   bool manifold = false;
@@ -109,9 +150,45 @@ int ParseInteger(const std::string& option, const std::string& text)
   return static_cast<int>(value);
 }
 
+/// A number in [low, high]; the error names the option and the range.
+double ParseNumberIn(const std::string& option, const std::string& text, double low, double high)
+{
+  const double value = ParseNumber(option, text);
+  if (!(value >= low && value <= high))
+  {
+    std::ostringstream message;
+    message << option << " expects a number in [" << low << ", " << high << "], got '" << text
+            << "'";
+    throw std::runtime_error(message.str());
+  }
+  return value;
+}
+
+int ParseIntegerIn(const std::string& option, const std::string& text, int low, int high)
+{
+  const double value = ParseNumber(option, text);
+  if (value != static_cast<double>(static_cast<long long>(value)) || value < low || value > high)
+  {
+    throw std::runtime_error(option + " expects an integer in [" + std::to_string(low) + ", " +
+      std::to_string(high) + "], got '" + text + "'");
+  }
+  return static_cast<int>(value);
+}
+
 Arguments ParseArguments(int argc, char* argv[])
 {
   Arguments args;
+  {
+    vtkNew<vtkIsoTetMesher> defaults;
+    args.optimizer = defaults->GetOptimizer();
+    args.optIterations = defaults->GetOptimizationIterations();
+    args.finalOptIterations = defaults->GetFinalOptimizationIterations();
+    defaults->GetLockingInterval(args.locking);
+    args.sizingGradation = defaults->GetSizingGradation();
+    args.perturb = defaults->GetPerturbSlivers();
+    args.sliverBound = defaults->GetSliverBound();
+    args.maxPerturbationRounds = defaults->GetMaxPerturbationRounds();
+  }
   std::vector<std::string> words(argv + 1, argv + argc);
   for (size_t i = 0; i < words.size(); ++i)
   {
@@ -147,6 +224,30 @@ Arguments ParseArguments(int argc, char* argv[])
       else
         throw std::runtime_error("--optimizer expects nodt, lloyd or none, got '" + name + "'");
     }
+    else if (word == "--opt-iterations")
+      args.optIterations = ParseIntegerIn(word, value(), 0, 100);
+    else if (word == "--final-opt-iterations")
+      args.finalOptIterations = ParseIntegerIn(word, value(), 0, 1000);
+    else if (word == "--locking")
+    {
+      if (i + 2 >= words.size())
+        throw std::runtime_error("--locking expects two values, MIN MAX (degrees)");
+      const std::string low = words[++i];
+      const std::string high = words[++i];
+      args.locking[0] = ParseNumber(word, low);
+      args.locking[1] = ParseNumber(word, high);
+      if (!(args.locking[0] >= 0 && args.locking[0] < args.locking[1] && args.locking[1] <= 180))
+      {
+        throw std::runtime_error("--locking expects MIN MAX with 0 <= MIN < MAX <= 180 degrees, got '" +
+          low + " " + high + "'");
+      }
+    }
+    else if (word == "--sizing-gradation")
+      args.sizingGradation = ParseNumberIn(word, value(), 0.1, 10);
+    else if (word == "--sliver-bound")
+      args.sliverBound = ParseNumberIn(word, value(), 0, 60);
+    else if (word == "--max-perturbation-rounds")
+      args.maxPerturbationRounds = ParseIntegerIn(word, value(), 0, 1000);
     else if (word == "--no-perturb")
       args.perturb = false;
     else if (word == "--perturb")
@@ -345,7 +446,15 @@ void PrintAnalysis(vtkPolyData* features)
             << ", subdomains " << FieldInt(f, "Subdomains") << "\n";
 }
 
-void PrintMeshSummary(vtkUnstructuredGrid* mesh, double seconds)
+double FieldNumber(vtkFieldData* fields, const char* name)
+{
+  vtkDataArray* array = fields ? fields->GetArray(name) : nullptr;
+  return array && array->GetNumberOfTuples() > 0 ? array->GetTuple1(0) : -1;
+}
+
+/// The mesh: line (its leading fields are what scripts grep), then one line for each of
+/// the optimization and the perturbation that ran.
+void PrintMeshSummary(vtkUnstructuredGrid* mesh, double seconds, bool perturbationRequested)
 {
   vtkDataArray* minAngles = mesh->GetCellData()->GetArray("MinDihedralAngle");
   vtkDataArray* maxAngles = mesh->GetCellData()->GetArray("MaxDihedralAngle");
@@ -359,11 +468,31 @@ void PrintMeshSummary(vtkUnstructuredGrid* mesh, double seconds)
     under10 += lo < 10 ? 1 : 0;
     under15 += lo < 15 ? 1 : 0;
   }
+  vtkFieldData* f = mesh->GetFieldData();
+  // The optimizer counts its passes. The perturbation has no counter of its own: a run
+  // that stopped early (limit, abort, stall) skips it, and only a run of it takes time.
+  const bool perturbed = perturbationRequested && FieldNumber(f, "SecondsPerturbation") > 0;
+  const bool optimized = FieldInt(f, "OptimizationPasses") > 0;
   std::printf("mesh: vertices %lld, tets %lld, min dihedral %.2f, max dihedral %.2f, "
-              "tets under 10 deg %lld, under 15 deg %lld, seconds %.2f\n",
+              "tets under 10 deg %lld, under 15 deg %lld, seconds %.2f",
     static_cast<long long>(mesh->GetNumberOfPoints()),
     static_cast<long long>(mesh->GetNumberOfCells()), minDihedral, maxDihedral,
     static_cast<long long>(under10), static_cast<long long>(under15), seconds);
+  if (perturbed)
+    std::printf(", slivers left %d", FieldInt(f, "SliversLeft"));
+  std::printf("\n");
+  if (optimized)
+  {
+    std::printf("optimization: passes %d, moved %lld, locked %.2f, seconds %.2f\n",
+      FieldInt(f, "OptimizationPasses"), static_cast<long long>(FieldNumber(f, "VerticesMoved")),
+      FieldNumber(f, "LockedFraction"), FieldNumber(f, "SecondsOptimization"));
+  }
+  if (perturbed)
+  {
+    std::printf("perturbation: slivers %d, removed %d, left %d, seconds %.2f\n",
+      FieldInt(f, "SliversFound"), FieldInt(f, "SliversRemoved"), FieldInt(f, "SliversLeft"),
+      FieldNumber(f, "SecondsPerturbation"));
+  }
   std::fflush(stdout);
 }
 
@@ -396,7 +525,7 @@ int Run(int argc, char* argv[])
   const Arguments args = ParseArguments(argc, argv);
   if (args.help)
   {
-    std::cout << Usage;
+    PrintUsage();
     return 0;
   }
   MessageCollector messages;
@@ -417,7 +546,13 @@ int Run(int argc, char* argv[])
   mesher->SetTetShapeBound(args.tetRatio);
   mesher->SetFeatureAngle(args.featureAngle);
   mesher->SetOptimizer(args.optimizer);
+  mesher->SetOptimizationIterations(args.optIterations);
+  mesher->SetFinalOptimizationIterations(args.finalOptIterations);
+  mesher->SetLockingInterval(args.locking);
+  mesher->SetSizingGradation(args.sizingGradation);
   mesher->SetPerturbSlivers(args.perturb);
+  mesher->SetSliverBound(args.sliverBound);
+  mesher->SetMaxPerturbationRounds(args.maxPerturbationRounds);
   mesher->SetPreserveTopology(args.topology);
   mesher->SetManifoldBoundary(args.manifold);
   mesher->SetSeed(args.seed);
@@ -453,7 +588,7 @@ int Run(int argc, char* argv[])
   vtkUnstructuredGrid* mesh = mesher->GetOutput();
   if (mesh->GetNumberOfCells() == 0)
     throw std::runtime_error("the mesher produced no tetrahedra");
-  PrintMeshSummary(mesh, seconds);
+  PrintMeshSummary(mesh, seconds, args.perturb);
   if (!args.timings)
     RemoveTimings(mesh->GetFieldData());
   WriteBinary<vtkXMLUnstructuredGridWriter>(mesh, args.output, messages);

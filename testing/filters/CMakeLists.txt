@@ -82,6 +82,46 @@ isotet_cli_test(no_output
 isotet_cli_test(help
   ARGS --help
   EXIT 0 STDOUT "^usage: isotet-mesh INPUT -o OUTPUT.vtu")
+isotet_cli_test(help_lists_optimization_defaults
+  ARGS --help
+  EXIT 0
+  STDOUT "--locking MIN MAX.*defaults: --optimizer nodt --opt-iterations [0-9]+ --final-opt-iterations [0-9]+.*--perturb --sliver-bound [0-9.]+.*--max-perturbation-rounds [0-9]+$")
+# Each optimization and perturbation flag refuses values outside the filter's range
+# ("." stands for the brackets of the range in the expected message).
+function(isotet_cli_bad_flag flag flag_value expected)
+  isotet_cli_test("bad_${flag}_${flag_value}"
+    ARGS "${part_off}" -o "${cli_out}/x.vtu" "--${flag}" "${flag_value}"
+    EXIT 1 STDERR "^error: --${flag} ${expected}, got '${flag_value}'$")
+endfunction()
+isotet_cli_bad_flag(opt-iterations 101 "expects an integer in .0, 100.")
+isotet_cli_bad_flag(opt-iterations 1.5 "expects an integer in .0, 100.")
+isotet_cli_bad_flag(final-opt-iterations -1 "expects an integer in .0, 1000.")
+isotet_cli_bad_flag(sizing-gradation 0 "expects a number in .0.1, 10.")
+isotet_cli_bad_flag(sliver-bound 61 "expects a number in .0, 60.")
+isotet_cli_bad_flag(max-perturbation-rounds 1001 "expects an integer in .0, 1000.")
+isotet_cli_test(bad_locking_order
+  ARGS "${part_off}" -o "${cli_out}/x.vtu" --locking 95 45
+  EXIT 1 STDERR "^error: --locking expects MIN MAX with 0 <= MIN < MAX <= 180 degrees, got '95 45'$")
+isotet_cli_test(bad_locking_range
+  ARGS "${part_off}" -o "${cli_out}/x.vtu" --locking 45 200
+  EXIT 1 STDERR "^error: --locking expects MIN MAX with 0 <= MIN < MAX <= 180 degrees, got '45 200'$")
+isotet_cli_test(bad_locking_one_value
+  ARGS "${part_off}" -o "${cli_out}/x.vtu" --locking 45
+  EXIT 1 STDERR "^error: --locking expects two values")
+# Every flag accepted; with neither optimizer nor perturbation, the mesh: line ends the
+# output.
+isotet_cli_test(mesh_part_refinement_only_with_every_flag
+  ARGS "${part_off}" -o "${cli_out}/part-flags.vtu" --quiet --optimizer none --no-perturb
+    --opt-iterations 0 --final-opt-iterations 5 --locking 40 100 --sizing-gradation 2
+    --sliver-bound 10 --max-perturbation-rounds 3
+  EXIT 0
+  STDOUT "mesh: vertices [1-9][0-9]*, tets [1-9][0-9]*, min dihedral [0-9.]+, max dihedral [0-9.]+, tets under 10 deg [0-9]+, under 15 deg [0-9]+, seconds [0-9.]+$")
+# The defaults (Natural ODT, sliver perturbation): the mesh: line gains the slivers left,
+# and one line each reports the optimization and the perturbation.
+isotet_cli_test(mesh_part_defaults
+  ARGS "${part_off}" -o "${cli_out}/part-defaults.vtu" --quiet
+  EXIT 0
+  STDOUT "mesh: vertices [1-9][0-9]*, tets [1-9][0-9]*, min dihedral [0-9.]+, max dihedral [0-9.]+, tets under 10 deg [0-9]+, under 15 deg [0-9]+, seconds [0-9.]+, slivers left [0-9]+.optimization: passes [1-9][0-9]*, moved [0-9]+, locked [0-9.]+, seconds [0-9.]+.perturbation: slivers [0-9]+, removed [0-9]+, left [0-9]+, seconds [0-9.]+$")
 
 add_test(NAME cli.sizing_field COMMAND ${CMAKE_COMMAND}
   "-DMESH=$<TARGET_FILE:isotet-mesh>"
