@@ -3,12 +3,15 @@
 usage:
   pvpython example_mesh_surface.py SURFACE OUTPUT.vtu [--plugin IsoTet.so]
            [--max-edge-length L] [--approximation-error E] [--feature-angle DEG]
+           [--optimizer nodt|lloyd|none] [--no-perturb]
   mpiexec -n 3 pvbatch example_mesh_surface.py SURFACE OUTPUT.vtu ...
 
 SURFACE is any surface ParaView reads: .stl, .vtp, .vtk (legacy), .ply, .obj (ParaView 5.11
 has no .off reader: convert with isotet-mesh or another tool). Lengths are in the
 surface's units; 0 or omitted means automatic (a fraction of the bounding box).
-The plugin is found from --plugin, else from $ISOTET_PLUGIN.
+The plugin is found from --plugin, else from $ISOTET_PLUGIN. By default the mesh is
+refined and optimized with Natural ODT, then its slivers are perturbed (the paper's
+pipeline); --optimizer none --no-perturb refines only, which is faster but leaves slivers.
 
 The .vtu is written inline binary: Debian 12's ParaView 5.11 cannot read the XML writer's
 default appended data back.
@@ -22,6 +25,10 @@ from paraview import servermanager
 from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
 
 
+# --optimizer values -> the Optimizer property's entries.
+OPTIMIZERS = {"nodt": "Natural ODT", "lloyd": "Lloyd", "none": "None"}
+
+
 def parse_arguments():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("surface", help="closed triangle surface (.stl, .vtp, .vtk, ...)")
@@ -31,6 +38,10 @@ def parse_arguments():
     parser.add_argument("--max-edge-length", type=float, default=0.0)
     parser.add_argument("--approximation-error", type=float, default=0.0)
     parser.add_argument("--feature-angle", type=float, default=60.0)
+    parser.add_argument("--optimizer", choices=sorted(OPTIMIZERS),
+                        help="default: the filter's, Natural ODT")
+    parser.add_argument("--no-perturb", action="store_true",
+                        help="no sliver perturbation after the optimization")
     arguments = parser.parse_args()
     if not arguments.plugin:
         parser.error("give --plugin PATH/TO/IsoTet.so or set ISOTET_PLUGIN")
@@ -77,9 +88,11 @@ mesher.ApproximationError = arguments.approximation_error
 mesher.FeatureAngle = arguments.feature_angle
 mesher.FacetShapeBound = 2.0
 mesher.TetShapeBound = 2.0
-# The optimizer and the sliver perturbation are not implemented by the core yet.
-mesher.Optimizer = "None"
-mesher.PerturbSlivers = 0
+# Optimization and perturbation keep the filter's defaults unless asked otherwise.
+if arguments.optimizer:
+    mesher.Optimizer = OPTIMIZERS[arguments.optimizer]
+if arguments.no_perturb:
+    mesher.PerturbSlivers = 0
 mesher.UpdatePipeline()
 
 mesh = servermanager.Fetch(mesher, idx=0)
