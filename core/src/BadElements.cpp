@@ -153,16 +153,9 @@ private:
     {
       const FacetRecord& r = RestrictedDelaunay::facet(f.first, f.second);
       const auto v = facetVertices(f.first, f.second);
-      const std::array<Vec3, 3> p{toVec(v[0]->point()), toVec(v[1]->point()), toVec(v[2]->point())};
-      const Vec3 center = toVec(CGAL::circumcenter(v[0]->point(), v[1]->point(), v[2]->point()));
-      const Vec3 hit = toVec(r.surfacePoint);
-      const double error = distance(center, hit);
+      double error = 0;
+      double s = facetBadness(f.first, f.second, Criteria, &error);
       Facets.push_back({f, v, error});
-
-      double s = sizeBadness(p, Criteria);
-      s = std::max(s, error / Criteria.approximationAt(hit));
-      if (Criteria.facetShape() > 0)
-        s = std::max(s, triangleCircumradius(p) / shortestEdge(p) / Criteria.facetShape());
       if (Criteria.preserveTopology &&
           !PscMembership::shareValue({&patchesOf(Membership, v[0]), &patchesOf(Membership, v[1]), &patchesOf(Membership, v[2])}))
         s = std::max(s, score::Topology);
@@ -275,6 +268,22 @@ double tetBadness(const CellHandle& c, const ResolvedCriteria& criteria)
     const double radius = distance(toVec(c->info().circumcenter), p[0]);
     s = std::max(s, radius / shortestEdge(p) / criteria.tetShape());
   }
+  return s;
+}
+
+double facetBadness(const CellHandle& c, int i, const ResolvedCriteria& criteria, double* error)
+{
+  const auto v = facetVertices(c, i);
+  const std::array<Vec3, 3> p{toVec(v[0]->point()), toVec(v[1]->point()), toVec(v[2]->point())};
+  const Vec3 center = toVec(CGAL::circumcenter(v[0]->point(), v[1]->point(), v[2]->point()));
+  const Vec3 hit = toVec(c->info().facets[i].surfacePoint);
+  const double e = distance(center, hit);
+  if (error)
+    *error = e;
+  double s = sizeBadness(p, criteria);
+  s = std::max(s, e / criteria.approximationAt(hit));
+  if (criteria.facetShape() > 0)
+    s = std::max(s, triangleCircumradius(p) / shortestEdge(p) / criteria.facetShape());
   return s;
 }
 

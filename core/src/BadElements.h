@@ -55,5 +55,8 @@ BadElements findBadElements(const RestrictedDelaunay& rdt, const ResolvedCriteri
 
 /// Geometric badness of a restricted tet (size, shape); <= 1 when it meets the criteria.
 double tetBadness(const CellHandle& c, const ResolvedCriteria& criteria);
+/// Geometric badness of restricted facet (c, i) (size, approximation, shape); its
+/// approximation error (circumcenter to surface point) goes to `error` if given.
+double facetBadness(const CellHandle& c, int i, const ResolvedCriteria& criteria, double* error = nullptr);
 
 } // namespace isotet::detail

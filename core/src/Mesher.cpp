@@ -1,12 +1,15 @@
 // Algorithm 1 of the paper: initialize (2.3), then alternate refinement batches (2.4)
-// with optimization (2.5, the next issue), then perturb slivers (2.6, likewise).
+// with optimization (2.5), then perturb slivers (2.6).
 #include "BadElements.h"
 #include "IndependentSet.h"
 #include "InitialSamples.h"
 #include "MesherTriangulation.h"
+#include "Optimizer.h"
 #include "PscMembership.h"
 #include "RefinementCriteria.h"
 #include "RestrictedDelaunay.h"
+#include "SizingField.h"
+#include "SliverPerturber.h"
 #include "isotet/InputComplex.h"
 #include "isotet/Mesher.h"
 #include "isotet/SurfaceOracle.h"
@@ -42,6 +45,13 @@ void seedTriangulation(Delaunay& tr, const InputComplex& complex, int& nextId)
   insertBatch(tr, points, nextId);
 }
 
+/// Final optimization rounds (each followed by refinement of what it broke), and
+/// perturbation rounds (each followed by refinement of what the global checks find).
+constexpr int FinalOptimizationRepeats = 3;
+constexpr int PerturbationRepeats = 3;
+/// The final optimization stops once no vertex moves more than this fraction of its sizing.
+constexpr double SettledMove = 0.01;
+
 enum class Stop
 {
   Converged,
@@ -51,13 +61,24 @@ enum class Stop
   Stalled,
 };
 
-/// The refinement side of Algorithm 1: batches of independent Steiner points until no
-/// restricted element is bad, a limit is hit, or the caller aborts.
+OptimizerSettings optimizerSettings(const MeshOptions& options, const ResolvedCriteria& criteria)
+{
+  OptimizerSettings settings;
+  settings.rule = options.optimizer;
+  settings.lockingMin = options.lockingMin;
+  settings.lockingMax = options.lockingMax;
+  settings.preserveTopology = criteria.preserveTopology;
+  return settings;
+}
+
+/// Algorithm 1's loop: batches of independent Steiner points, each followed by
+/// optimization passes, until no restricted element is bad, a limit is hit, or the
+/// caller aborts; and the final optimization once the criteria hold.
 class RefinementLoop
 {
 public:
-  RefinementLoop(Delaunay& tr, RestrictedDelaunay& rdt, const PscMembership& membership,
-                 const MeshOptions& options, ProgressMonitor* monitor, MeshStatistics& stats, int& nextId)
+  RefinementLoop(Delaunay& tr, RestrictedDelaunay& rdt, const PscMembership& membership, const MeshOptions& options,
+                 const ResolvedCriteria& target, ProgressMonitor* monitor, MeshStatistics& stats, int& nextId)
     : Tr(tr)
     , Rdt(rdt)
     , Membership(membership)
@@ -67,11 +88,14 @@ public:
     , NextId(nextId)
     , Random(options.seed)
     , Builder(rdt, Random)
+    , Sizing(options.sizingGradation)
+    , Optimizer(rdt, optimizerSettings(options, target))
   {
   }
 
-  /// Refines until the criteria hold; progress fractions are mapped into [from, to].
-  Stop refine(const ResolvedCriteria& criteria, const std::string& phase, double from, double to)
+  /// Refines until the criteria hold, with `passes` optimizer passes after each batch;
+  /// progress fractions are mapped into [from, to].
+  Stop refine(const ResolvedCriteria& criteria, int passes, const std::string& phase, double from, double to)
   {
     size_t mostBad = 0;
     while (true)
@@ -90,6 +114,7 @@ public:
         return Stop::RoundLimit;
 
       const auto batch = Builder.build(bad, static_cast<size_t>(Options.maxVertices - meshVertices));
+      const int firstNew = NextId;
       const BatchCounts inserted = insertBatch(Tr, batch, NextId);
       if (inserted.total() == 0)
         return Stop::Stalled;
@@ -97,7 +122,9 @@ public:
       Stats.insertedOnSurface += inserted.surface;
       Stats.insertedInVolume += inserted.interior;
       ++Stats.rounds;
-      optimize();
+      Rdt.update();
+      unlockAroundNewVertices(firstNew);
+      optimize(criteria, passes, 0.0);
 
       mostBad = std::max(mostBad, bad.count());
       if (Monitor)
@@ -108,10 +135,39 @@ public:
     }
   }
 
+  /// Algorithm 1's "optimize mesh": up to `passes` passes on an up-to-date restricted
+  /// triangulation, each leaving it up to date; stops early once the largest move is
+  /// under `settled` times the local sizing (0: never).
+  void optimize(const ResolvedCriteria& criteria, int passes, double settled)
+  {
+    if (Options.optimizer == isotet::Optimizer::None || passes <= 0)
+      return;
+    const auto start = Clock::now();
+    Sizing.update(Tr, criteria);
+    for (int k = 0; k < passes; ++k)
+    {
+      const PassReport report = Optimizer.pass(criteria);
+      ++Stats.optimizationPasses;
+      Stats.verticesMoved += report.moved;
+      Stats.lockedFraction = report.movable > 0 ? static_cast<double>(report.locked) / report.movable : 0.0;
+      if (report.moved == 0 || report.largestMove < settled)
+        break;
+      if (Monitor && Monitor->abortRequested())
+        break;
+    }
+    Stats.secondsOptimization += secondsSince(start);
+  }
+
+  /// The sizing as optimization left it, for the perturbation's step lengths.
+  void updateSizing(const ResolvedCriteria& criteria) { Sizing.update(Tr, criteria); }
+
 private:
-  /// Algorithm 1's "optimize mesh" between batches. Only Optimizer::None exists so far
-  /// (generateMesh rejects the others); NODT plugs in here and must leave Rdt to update.
-  void optimize() {}
+  void unlockAroundNewVertices(int firstNew)
+  {
+    for (auto v = Tr.finite_vertices_begin(); v != Tr.finite_vertices_end(); ++v)
+      if (v->info().id >= firstNew)
+        Optimizer.unlockAround(v);
+  }
 
   Delaunay& Tr;
   RestrictedDelaunay& Rdt;
@@ -122,6 +178,8 @@ private:
   int& NextId;
   std::mt19937 Random;
   IndependentSetBuilder Builder;
+  SizingField Sizing;
+  MeshOptimizer Optimizer;
 };
 
 /// Reports why refinement stopped early, sets the flags; true when meshing goes on.
@@ -162,10 +220,10 @@ bool reportStop(Stop stop, const MeshOptions& options, ProgressMonitor* monitor,
 /// A tet whose four vertices are (numerically) coplanar can be restricted: four
 /// cocircular points on a flat face make a zero-volume sliver with a fine radius-edge
 /// ratio. Mapping it back to world coordinates may flatten or invert it, so a tet that
-/// is not positively oriented in world coordinates is left out; its other two facets,
-/// in the same plane, then bound the mesh there. (Sliver perturbation, paper 2.6, is
-/// what removes such tets properly; it is not implemented yet.)
-TetMesh extractMesh(const Delaunay& tr, const SurfaceOracle& oracle, const Similarity& frame)
+/// is not positively oriented in world coordinates is left out (counted in `dropped`);
+/// its other two facets, in the same plane, then bound the mesh there. Sliver
+/// perturbation (paper 2.6) removes such tets where it runs.
+TetMesh extractMesh(const Delaunay& tr, const SurfaceOracle& oracle, const Similarity& frame, int& dropped)
 {
   std::map<int, Point> world; // by vertex id
   auto worldPoint = [&](VertexHandle v) -> const Point& {
@@ -175,16 +233,17 @@ TetMesh extractMesh(const Delaunay& tr, const SurfaceOracle& oracle, const Simil
     return it->second;
   };
   auto isOutput = [&](CellHandle c) {
-    if (tr.is_infinite(c) || c->info().subdomain <= 0)
+    if (tr.is_infinite(c) || !isMeshTet(c))
       return false;
-    for (int i = 0; i < 4; ++i)
-      if (c->vertex(i)->info().kind == VertexKind::Far)
-        return false;
     return CGAL::orientation(worldPoint(c->vertex(0)), worldPoint(c->vertex(1)), worldPoint(c->vertex(2)),
                              worldPoint(c->vertex(3))) == CGAL::POSITIVE;
   };
 
   TetMesh mesh;
+  dropped = 0;
+  for (auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c)
+    if (isMeshTet(c) && !isOutput(c))
+      ++dropped;
   // Points numbered by vertex id (insertion order, dense): deterministic.
   int idCount = 0;
   for (auto v = tr.finite_vertices_begin(); v != tr.finite_vertices_end(); ++v)
@@ -271,10 +330,6 @@ Criteria criteriaInFrame(const Criteria& world, const Similarity& frame)
 TetMesh meshInCanonicalFrame(const InputComplex& complex, const Criteria& criteria, const MeshOptions& options,
                              ProgressMonitor* monitor, const Similarity& frame)
 {
-  if (options.optimizer != Optimizer::None)
-    throw std::runtime_error("mesh optimization (NODT / Lloyd) is not implemented yet (refinement only)");
-  if (options.perturbSlivers)
-    throw std::runtime_error("sliver perturbation is not implemented yet (refinement only)");
   if (complex.triangles().empty())
     throw std::runtime_error("the input complex has no triangles");
 
@@ -291,19 +346,74 @@ TetMesh meshInCanonicalFrame(const InputComplex& complex, const Criteria& criter
   seedTriangulation(tr, complex, nextId);
   stats.initialVertices = static_cast<int>(tr.number_of_vertices()) - 8;
   RestrictedDelaunay rdt(tr, oracle, complex);
-  RefinementLoop loop(tr, rdt, membership, options, monitor, stats, nextId);
+  RefinementLoop loop(tr, rdt, membership, options, target, monitor, stats, nextId);
+  const int passes = options.optimizationIterations;
+  auto optimizerSeconds = [&] { return stats.secondsOptimization; };
 
   // Paper 2.3: a first refinement with every criterion relaxed by a factor two.
-  bool goOn = reportStop(loop.refine(target.relaxed(2.0), "initialization", 0.0, 0.2), options, monitor, stats);
+  bool goOn = reportStop(loop.refine(target.relaxed(2.0), passes, "initialization", 0.0, 0.15), options, monitor, stats);
   stats.relaxedRounds = stats.rounds;
-  stats.secondsInitialization = secondsSince(start);
+  stats.secondsInitialization = secondsSince(start) - optimizerSeconds();
 
   const auto refinementStart = Clock::now();
+  const double optimizationBefore = optimizerSeconds();
   if (goOn)
-    reportStop(loop.refine(target, "refinement", 0.2, 1.0), options, monitor, stats);
+    goOn = reportStop(loop.refine(target, passes, "refinement", 0.15, 0.6), options, monitor, stats);
+
+  // Algorithm 1 closes with optimization once the criteria hold; what it breaks is
+  // refined again (with fewer interleaved passes each time, none the last time, so the
+  // loop ends with every criterion met).
+  for (int repeat = 0; goOn && options.optimizer != Optimizer::None && options.finalOptimizationIterations > 0 &&
+                       repeat < FinalOptimizationRepeats;
+       ++repeat)
+  {
+    if (monitor)
+      monitor->progress("optimization", stats.rounds, 0.6 + 0.1 * repeat);
+    loop.optimize(target, options.finalOptimizationIterations, SettledMove);
+    if (findBadElements(rdt, target, membership).empty())
+      break;
+    const int interleaved = repeat + 1 < FinalOptimizationRepeats ? passes : 0;
+    goOn = reportStop(loop.refine(target, interleaved, "refinement", 0.6, 0.8), options, monitor, stats);
+  }
+  stats.secondsRefinement = secondsSince(refinementStart) - (optimizerSeconds() - optimizationBefore);
+
+  if (goOn && options.perturbSlivers)
+  {
+    const auto perturbationStart = Clock::now();
+    loop.updateSizing(target);
+    PerturbationSettings settings;
+    settings.sliverBound = options.sliverBound;
+    settings.maxRounds = options.maxPerturbationRounds;
+    settings.seed = options.seed;
+    settings.preserveTopology = target.preserveTopology;
+    for (int attempt = 0; attempt < PerturbationRepeats; ++attempt)
+    {
+      if (monitor)
+        monitor->progress("perturbation", attempt, 0.8);
+      SliverPerturber perturber(rdt, target, settings);
+      const PerturbationReport report = perturber.run(monitor);
+      if (attempt == 0)
+        stats.slivers = report.found;
+      stats.perturbationMoves += report.moves;
+      stats.sliversLeft = report.left;
+      // Each kept move met the criteria where it re-triangulated; the disk condition
+      // and the topology test are global, so they are checked here, and what they find
+      // is refined (without optimization) and its slivers perturbed in turn.
+      if (findBadElements(rdt, target, membership).empty())
+        break;
+      goOn = reportStop(loop.refine(target, 0, "refinement", 0.8, 0.9), options, monitor, stats);
+      if (!goOn)
+        break;
+      stats.sliversLeft = static_cast<int>(findSlivers(tr, options.sliverBound).size());
+    }
+    stats.sliversRemoved = std::max(0, stats.slivers - stats.sliversLeft);
+    stats.secondsPerturbation = secondsSince(perturbationStart);
+    if (stats.sliversLeft > 0 && monitor)
+      monitor->warning("sliver perturbation left " + std::to_string(stats.sliversLeft) +
+                       " tets with a dihedral angle under " + std::to_string(options.sliverBound) + " degrees");
+  }
   rdt.update();
-  TetMesh mesh = extractMesh(tr, oracle, frame);
-  stats.secondsRefinement = secondsSince(refinementStart);
+  TetMesh mesh = extractMesh(tr, oracle, frame, stats.droppedTets);
   mesh.stats = stats;
   if (monitor)
     monitor->progress("refinement", stats.rounds, 1.0);

@@ -3,6 +3,7 @@
 #include "isotet/SurfaceOracle.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace isotet::detail {
 
@@ -206,13 +207,18 @@ std::map<EdgeKey, EdgeRecord>::iterator RestrictedDelaunay::forget(std::map<Edge
 
 void RestrictedDelaunay::update()
 {
-  ++Epoch;
   std::vector<CellHandle> fresh;
   for (auto c = Tr.all_cells_begin(); c != Tr.all_cells_end(); ++c)
     if (!c->info().valid)
       fresh.push_back(c);
+  recompute(fresh);
+}
+
+void RestrictedDelaunay::recompute(const std::vector<CellHandle>& fresh)
+{
   if (fresh.empty())
     return;
+  ++Epoch;
   for (CellHandle c : fresh)
     computeCell(c);
   for (CellHandle c : fresh)
@@ -221,24 +227,52 @@ void RestrictedDelaunay::update()
         computeFacet(c, i);
   resolveSubdomains(fresh);
   restrictSeparatingFacets(fresh);
+  if (!DistanceToCreases.hasCreases())
+    return;
 
   // A Voronoi face changes only when one of the edge's incident cells is new, so the
   // new cells' edges are the dirty ones. Any edge may be restricted (a surface vertex
   // next to a crease often owns part of it); dualCreaseHit rules most out cheaply.
   std::vector<std::pair<EdgeKey, Edge>> dirty;
-  if (DistanceToCreases.hasCreases())
-    for (CellHandle c : fresh)
+  std::vector<VertexHandle> corners; // vertices of fresh cells with restricted edges
+  for (CellHandle c : fresh)
+  {
+    if (Tr.is_infinite(c))
+      continue;
+    for (int i = 0; i < 4; ++i)
     {
-      if (Tr.is_infinite(c))
-        continue;
-      for (int i = 0; i < 4; ++i)
-        for (int j = i + 1; j < 4; ++j)
-          dirty.emplace_back(edgeKey(c->vertex(i), c->vertex(j)), Edge(c, i, j));
+      if (c->vertex(i)->info().restrictedEdges > 0)
+        corners.push_back(c->vertex(i));
+      for (int j = i + 1; j < 4; ++j)
+        dirty.emplace_back(edgeKey(c->vertex(i), c->vertex(j)), Edge(c, i, j));
     }
+  }
   auto byKey = [](const std::pair<EdgeKey, Edge>& x, const std::pair<EdgeKey, Edge>& y) { return x.first < y.first; };
   std::stable_sort(dirty.begin(), dirty.end(), byKey);
   dirty.erase(std::unique(dirty.begin(), dirty.end(), [](const auto& x, const auto& y) { return x.first == y.first; }),
               dirty.end());
+
+  // An edge that disappeared belonged to a destroyed cell, whose place new cells took:
+  // both its endpoints are vertices of fresh cells. Checking the restricted edges
+  // between those vertices (before the dirty ones change the counts) finds them all.
+  auto byId = [](VertexHandle a, VertexHandle b) { return a->info().id < b->info().id; };
+  std::sort(corners.begin(), corners.end(), byId);
+  corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+  std::vector<EdgeKey> gone;
+  for (size_t i = 0; i < corners.size(); ++i)
+    for (size_t j = i + 1; j < corners.size(); ++j)
+    {
+      const EdgeKey key = edgeKey(corners[i], corners[j]);
+      if (Edges.count(key) == 0 || std::binary_search(dirty.begin(), dirty.end(), std::make_pair(key, Edge()), byKey))
+        continue;
+      CellHandle c;
+      int a, b;
+      if (!Tr.is_edge(corners[i], corners[j], c, a, b))
+        gone.push_back(key);
+    }
+  for (const EdgeKey& key : gone)
+    forget(Edges.find(key));
+
   for (const auto& [key, edge] : dirty)
   {
     EdgeRecord r;
@@ -252,16 +286,79 @@ void RestrictedDelaunay::update()
     else
       forget(Edges.find(key));
   }
-  for (auto it = Edges.begin(); it != Edges.end();)
+}
+
+bool RestrictedDelaunay::starStaysDelaunay(VertexHandle v, const Point& p) const
+{
+  // Every cell of the star must stay positively oriented with v at p, and no neighbour
+  // across any of its facets may have its opposite vertex inside or on the moved sphere:
+  // local Delaunay on every facet touching the star means Delaunay everywhere.
+  std::vector<CellHandle> star;
+  Tr.incident_cells(v, std::back_inserter(star));
+  for (CellHandle c : star)
   {
-    CellHandle c;
-    int i, j;
-    const bool wasDirty = std::binary_search(dirty.begin(), dirty.end(), std::make_pair(it->first, Edge()), byKey);
-    if (!wasDirty && !Tr.is_edge(it->second.a, it->second.b, c, i, j))
-      it = forget(it);
-    else
-      ++it;
+    if (Tr.is_infinite(c))
+      return false;
+    std::array<const Point*, 4> q;
+    for (int i = 0; i < 4; ++i)
+      q[i] = c->vertex(i) == v ? &p : &c->vertex(i)->point();
+    if (CGAL::orientation(*q[0], *q[1], *q[2], *q[3]) != CGAL::POSITIVE)
+      return false;
+    for (int i = 0; i < 4; ++i)
+    {
+      const CellHandle n = c->neighbor(i);
+      if (Tr.is_infinite(n))
+        continue; // the convex hull is the far corners' and never moves
+      const VertexHandle opposite = n->vertex(n->index(c));
+      const Point& o = opposite == v ? p : opposite->point();
+      // Cospherical counts as a change: CGAL breaks such ties by a symbolic perturbation
+      // that setting the point in place would not follow, and a later removal near a
+      // triangulation that disagrees with its own perturbation fails.
+      if (CGAL::side_of_oriented_sphere(*q[0], *q[1], *q[2], *q[3], o) != CGAL::ON_NEGATIVE_SIDE)
+        return false;
+    }
   }
+  return true;
+}
+
+bool RestrictedDelaunay::moveVertex(VertexHandle v, const Point& p, VertexKind kind, int index,
+                                    std::vector<CellHandle>* touched)
+{
+  if (!std::isfinite(p.x() + p.y() + p.z()))
+    return false;
+  std::vector<CellHandle> fresh;
+  if (starStaysDelaunay(v, p))
+  {
+    v->set_point(p);
+    Tr.incident_cells(v, std::back_inserter(fresh));
+  }
+  else
+  {
+    const VertexHandle w = Tr.move_if_no_collision_and_give_new_cells(v, p, std::back_inserter(fresh));
+    if (w != v)
+      return false;
+    // CGAL reports them in address order; creation order keeps runs reproducible.
+    std::sort(fresh.begin(), fresh.end(),
+              [](CellHandle a, CellHandle b) { return a->time_stamp() < b->time_stamp(); });
+  }
+  v->info().kind = kind;
+  v->info().index = index;
+  v->info().creaseDistance = -1;
+  for (CellHandle c : fresh)
+    c->info().valid = false;
+  recompute(fresh);
+  if (touched)
+    *touched = std::move(fresh);
+  return true;
+}
+
+void RestrictedDelaunay::invalidateStar(VertexHandle v)
+{
+  v->info().creaseDistance = -1;
+  std::vector<CellHandle> star;
+  Tr.incident_cells(v, std::back_inserter(star));
+  for (CellHandle c : star)
+    c->info().valid = false;
 }
 
 std::vector<Facet> RestrictedDelaunay::restrictedFacets() const

@@ -43,6 +43,20 @@ public:
   /// those cells and of the crease edges they contain; forgets edges that disappeared.
   void update();
 
+  /// Moves a vertex (optimization, perturbation) and brings the restricted state of
+  /// everything the move touched up to date at once, so nothing cached goes stale:
+  /// when the star stays Delaunay the point is set in place and the star recomputed;
+  /// otherwise CGAL re-triangulates and the cells it creates are recomputed. The vertex
+  /// is retagged with `kind` and `index` and its cached crease distance reset. Refuses
+  /// (returns false, nothing changed) when `p` is already a vertex, so no vertex is
+  /// ever removed and no record's handle dangles. `touched`, if given, receives the
+  /// cells recomputed (all alive on return).
+  bool moveVertex(VertexHandle v, const Point& p, VertexKind kind, int index,
+                  std::vector<CellHandle>* touched = nullptr);
+  /// Marks the cells incident to v for recomputation by the next update() and resets
+  /// the vertex's caches; for a caller that changed v's point itself.
+  void invalidateStar(VertexHandle v);
+
   Delaunay& triangulation() { return Tr; }
   const Delaunay& triangulation() const { return Tr; }
   const SurfaceOracle& oracle() const { return Oracle; }
@@ -72,6 +86,9 @@ public:
   double creaseDistance(VertexHandle v) const;
 
 private:
+  /// The body of update() for a known list of new or invalidated cells (all alive).
+  void recompute(const std::vector<CellHandle>& fresh);
+  bool starStaysDelaunay(VertexHandle v, const Point& p) const;
   void computeCell(CellHandle c);
   void computeFacet(CellHandle c, int i);
   void resolveSubdomains(const std::vector<CellHandle>& fresh);

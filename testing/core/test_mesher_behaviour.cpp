@@ -40,7 +40,11 @@ TEST(MesherBehaviour, TopologyCriterionSeparatesCloseSheets)
   Criteria criteria;
   criteria.maxEdgeLength = 1.0;
   criteria.approximationError = 0.03;
-  const TetMesh loose = generateMesh(complex, criteria, MeshOptions{});
+  // Refinement alone shows the problem; optimization happens to avoid it here.
+  MeshOptions refinementOnly;
+  refinementOnly.optimizer = Optimizer::None;
+  refinementOnly.perturbSlivers = false;
+  const TetMesh loose = generateMesh(complex, criteria, refinementOnly);
   expectValidMesh(loose);
   const int looseMixed = trianglesSpanningSheets(loose, inner);
   EXPECT_GT(looseMixed, 0) << "the case no longer shows what the topology criterion is for";
@@ -172,13 +176,19 @@ TEST(MesherBehaviour, DefaultCriteriaScaleWithTheInput)
   EXPECT_NEAR(meshVolume(m), 1000.0, 1.0);
 }
 
-TEST(MesherBehaviour, OptimizationAndPerturbationAreNotImplementedYet)
+TEST(MesherBehaviour, OptimizersAndPerturbationRunOnACoarseSphere)
 {
+  // Symmetric input (points on a sphere, cospherical stars) once crashed vertex moves.
   const InputComplex complex = InputComplex::build(shapes::sphere(1.0, {0, 0, 0}, 2));
-  MeshOptions options;
-  options.optimizer = Optimizer::NaturalODT;
-  EXPECT_THROW(generateMesh(complex, Criteria{}, options), std::runtime_error);
-  options.optimizer = Optimizer::None;
-  options.perturbSlivers = true;
-  EXPECT_THROW(generateMesh(complex, Criteria{}, options), std::runtime_error);
+  for (Optimizer rule : {Optimizer::NaturalODT, Optimizer::Lloyd, Optimizer::None})
+    for (bool perturb : {true, false})
+    {
+      MeshOptions options;
+      options.optimizer = rule;
+      options.perturbSlivers = perturb;
+      const TetMesh m = generateMesh(complex, Criteria{}, options);
+      expectValidMesh(m);
+      EXPECT_EQ(m.stats.remainingBadElements, 0);
+      EXPECT_EQ(m.stats.optimizationPasses > 0, rule != Optimizer::None);
+    }
 }

@@ -39,8 +39,16 @@ enum class Optimizer
 
 struct MeshOptions
 {
-  Optimizer optimizer = Optimizer::None;
-  bool perturbSlivers = false;
+  Optimizer optimizer = Optimizer::NaturalODT;
+  int optimizationIterations = 1;       ///< optimizer passes after each refinement batch (Algorithm 1)
+  int finalOptimizationIterations = 30; ///< passes once the criteria hold; stops earlier when moves get tiny
+  /// Paper 2.7: a restricted tet is "excellent" when all its dihedral angles (degrees)
+  /// lie in this interval; a vertex whose restricted tets are all excellent is locked.
+  double lockingMin = 45, lockingMax = 95;
+  double sizingGradation = 1.0; ///< K of the K-Lipschitz sizing that NODT measures in (paper 2.5)
+  bool perturbSlivers = true;
+  double sliverBound = 20;        ///< degrees: a restricted tet with a smaller dihedral angle is a sliver
+  int maxPerturbationRounds = 20; ///< passes over the slivers left
   int maxVertices = 1000000; ///< refinement stops, with a warning, when reached
   int maxRounds = 10000;     ///< refinement batches, likewise
   unsigned seed = 0;         ///< multiple-choice selection and perturbation randomness
@@ -73,6 +81,14 @@ struct MeshStatistics
   bool hitRoundLimit = false;
   bool aborted = false;
   int remainingBadElements = 0; ///< bad restricted elements left when refinement stopped
+  int optimizationPasses = 0;   ///< optimizer passes, interleaved and final
+  long verticesMoved = 0;       ///< vertex moves kept by the optimizer, over all passes
+  double lockedFraction = 0;    ///< movable vertices locked (paper 2.7) in the last pass
+  int slivers = 0;              ///< restricted tets under the sliver bound before perturbation
+  int sliversRemoved = 0;
+  int sliversLeft = 0;          ///< still under the bound after perturbation
+  int perturbationMoves = 0;    ///< vertex moves kept by the perturbation
+  int droppedTets = 0;          ///< restricted tets left out of the output as not positively oriented
 };
 
 /// The restricted Delaunay triangulation as plain arrays.

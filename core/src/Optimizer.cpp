@@ -1,0 +1,280 @@
+#include "Optimizer.h"
+
+#include "RestrictedDelaunay.h"
+#include "SizingField.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace isotet::detail {
+
+namespace {
+
+double signedVolume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
+{
+  return dot(cross(b - a, c - a), d - a) / 6.0;
+}
+
+std::array<Vec3, 4> cellPoints(CellHandle c, VertexHandle moved, const Vec3& at)
+{
+  std::array<Vec3, 4> p;
+  for (int i = 0; i < 4; ++i)
+    p[i] = c->vertex(i) == moved ? at : toVec(c->vertex(i)->point());
+  return p;
+}
+
+double cube(double x) { return x * x * x; }
+
+} // namespace
+
+VertexRing restrictedRing(const Delaunay& tr, VertexHandle v)
+{
+  VertexRing ring;
+  std::vector<CellHandle> star;
+  tr.incident_cells(v, std::back_inserter(star));
+  const Vec3 x = toVec(v->point());
+  for (CellHandle c : star)
+  {
+    if (tr.is_infinite(c) || !isMeshTet(c))
+      continue;
+    ring.tets.push_back(c);
+    const int iv = c->index(v);
+    for (int k = 0; k < 4; ++k)
+    {
+      if (k == iv)
+        continue;
+      const CellHandle n = c->neighbor(k);
+      if (!tr.is_infinite(n) && isMeshTet(n) && n->info().subdomain == c->info().subdomain)
+        continue;
+      // Facet opposite vertex k contains v and bounds the restricted region.
+      std::array<VertexHandle, 2> others{};
+      int m = 0;
+      for (int j = 0; j < 4; ++j)
+        if (j != k && j != iv)
+          others[m++] = c->vertex(j);
+      VertexRing::Triangle t;
+      t.p = toVec(others[0]->point());
+      t.q = toVec(others[1]->point());
+      t.inward = 0.5 * cross(t.p - x, t.q - x);
+      if (dot(t.inward, toVec(c->vertex(k)->point()) - x) < 0)
+        t.inward = -1.0 * t.inward;
+      t.sizing = (SizingField::at(v) + SizingField::at(others[0]) + SizingField::at(others[1])) / 3.0;
+      ring.boundary.push_back(t);
+    }
+  }
+  return ring;
+}
+
+std::optional<Vec3> naturalOdtTarget(VertexHandle v, const VertexRing& ring, double lambda)
+{
+  const Vec3 x = toVec(v->point());
+  double weight = 0;
+  Vec3 sum{0, 0, 0};
+  for (CellHandle c : ring.tets)
+  {
+    const auto p = cellPoints(c, v, x);
+    const double h = SizingField::inTet(c);
+    const double w = std::abs(signedVolume(p[0], p[1], p[2], p[3])) / (h > 0 ? cube(h) : 1.0);
+    const Vec3 center = toVec(c->info().circumcenter);
+    // A flat tet (cocircular points on a plane) has no usable circumcenter; it weighs nothing.
+    if (!(w > 0) || !std::isfinite(center[0] + center[1] + center[2]))
+      continue;
+    weight += w;
+    sum = sum + w * center;
+  }
+  if (!(weight > 0))
+    return std::nullopt;
+  Vec3 b{0, 0, 0};
+  for (const VertexRing::Triangle& t : ring.boundary)
+  {
+    const double spokes = dot(x - t.p, x - t.p) + dot(x - t.q, x - t.q);
+    b = b + (spokes / (t.sizing > 0 ? cube(t.sizing) : 1.0)) * t.inward;
+  }
+  b = (1.0 / 6.0) * b;
+  const Vec3 target = (1.0 / weight) * (sum + lambda * b);
+  if (!std::isfinite(target[0] + target[1] + target[2]))
+    return std::nullopt;
+  return target;
+}
+
+std::optional<Vec3> lloydTarget(const Delaunay& tr, VertexHandle v, const VertexRing& ring)
+{
+  if (!ring.boundary.empty())
+    return std::nullopt;
+  std::vector<CellHandle> star;
+  tr.incident_cells(v, std::back_inserter(star));
+  if (star.size() != ring.tets.size())
+    return std::nullopt; // some incident cell is not a restricted tet: not interior
+  const Vec3 x = toVec(v->point());
+  std::vector<Edge> edges;
+  tr.incident_edges(v, std::back_inserter(edges));
+  double volume = 0;
+  Vec3 moment{0, 0, 0};
+  for (const Edge& e : edges)
+  {
+    // The Voronoi face dual to the edge, fanned from its first corner, coned to x.
+    std::vector<Vec3> face;
+    auto circulator = tr.incident_cells(e);
+    const auto done = circulator;
+    do
+      face.push_back(toVec(circulator->info().circumcenter));
+    while (++circulator != done);
+    for (size_t k = 1; k + 1 < face.size(); ++k)
+    {
+      const double vol = std::abs(signedVolume(x, face[0], face[k], face[k + 1]));
+      volume += vol;
+      moment = moment + (vol / 4.0) * (x + face[0] + face[k] + face[k + 1]);
+    }
+  }
+  if (!(volume > 0))
+    return std::nullopt;
+  const Vec3 target = (1.0 / volume) * moment;
+  if (!std::isfinite(target[0] + target[1] + target[2]))
+    return std::nullopt;
+  return target;
+}
+
+double localOdtEnergy(VertexHandle v, const Vec3& x, const std::vector<CellHandle>& tets)
+{
+  double energy = 0;
+  for (CellHandle c : tets)
+  {
+    const auto p = cellPoints(c, v, x);
+    const double volume = signedVolume(p[0], p[1], p[2], p[3]);
+    if (!(volume > 0))
+      return std::numeric_limits<double>::infinity();
+    double lengths = 0;
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j)
+        lengths += dot(p[i] - p[j], p[i] - p[j]);
+    const double h = SizingField::inTet(c);
+    energy += volume * lengths / 20.0 / (h > 0 ? cube(h) : 1.0);
+  }
+  return energy;
+}
+
+MeshOptimizer::MeshOptimizer(RestrictedDelaunay& rdt, const OptimizerSettings& settings)
+  : Rdt(rdt)
+  , Settings(settings)
+  , Projection(rdt, settings.preserveTopology)
+{
+}
+
+bool MeshOptimizer::isExcellent(CellHandle c) const
+{
+  const auto range = dihedralAngleRange(toVec(c->vertex(0)->point()), toVec(c->vertex(1)->point()),
+                                        toVec(c->vertex(2)->point()), toVec(c->vertex(3)->point()));
+  return range[0] >= Settings.lockingMin && range[1] <= Settings.lockingMax;
+}
+
+void MeshOptimizer::unlockAround(VertexHandle v)
+{
+  std::vector<VertexHandle> adjacent;
+  Rdt.triangulation().finite_adjacent_vertices(v, std::back_inserter(adjacent));
+  for (VertexHandle u : adjacent)
+    u->info().locked = false;
+  v->info().locked = false;
+}
+
+namespace {
+
+/// Ring edges longer than the sizing with v at `x`, among those that were not already.
+bool stretchesPastSizing(VertexHandle v, const Vec3& from, const Vec3& to, const VertexRing& ring,
+                         const ResolvedCriteria& criteria)
+{
+  for (CellHandle c : ring.tets)
+    for (int i = 0; i < 4; ++i)
+    {
+      const VertexHandle u = c->vertex(i);
+      if (u == v)
+        continue;
+      const Vec3 q = toVec(u->point());
+      const double after = distance(to, q);
+      if (after > criteria.sizeAt(0.5 * (to + q)) && after > distance(from, q))
+        return true;
+    }
+  return false;
+}
+
+} // namespace
+
+std::optional<MeshOptimizer::Move> MeshOptimizer::planMove(VertexHandle v, const VertexRing& ring,
+                                                           const ResolvedCriteria& criteria) const
+{
+  const Delaunay& tr = Rdt.triangulation();
+  const std::optional<Vec3> target =
+    Settings.rule == Optimizer::Lloyd ? lloydTarget(tr, v, ring) : naturalOdtTarget(v, ring);
+  if (!target)
+    return std::nullopt;
+  const VertexSupport support = Projection.supportOf(v);
+  if (support.kind == VertexKind::Feature || support.kind == VertexKind::Far)
+    return std::nullopt;
+  const Vec3 x = toVec(v->point());
+  const Vec3 step = *target - x;
+  const double h = SizingField::at(v) > 0 ? SizingField::at(v) : 1.0;
+  const bool interior = support.kind == VertexKind::Interior;
+  const double energyBefore = interior ? localOdtEnergy(v, x, ring.tets) : 0.0;
+  double fraction = 1.0;
+  for (int attempt = 0; attempt < 4; ++attempt, fraction *= 0.5)
+  {
+    const ProjectedPoint to = Projection.project(support, x + fraction * step);
+    const Vec3 y = toVec(to.point);
+    const double relative = distance(x, y) / h;
+    if (relative < Settings.smallestMove)
+      return std::nullopt;
+    // An interior vertex must not raise the ODT energy of its ring; any vertex must
+    // keep its restricted tets positive (the energy is infinite otherwise).
+    const double energyAfter = localOdtEnergy(v, y, ring.tets);
+    if (energyAfter == std::numeric_limits<double>::infinity())
+      continue;
+    if (interior && energyAfter > energyBefore)
+      continue;
+    if (stretchesPastSizing(v, x, y, ring, criteria))
+      continue;
+    return Move{v, to, relative};
+  }
+  return std::nullopt;
+}
+
+PassReport MeshOptimizer::pass(const ResolvedCriteria& criteria)
+{
+  Delaunay& tr = Rdt.triangulation();
+  PassReport report;
+  std::vector<VertexHandle> vertices;
+  for (auto v = tr.finite_vertices_begin(); v != tr.finite_vertices_end(); ++v)
+    if (v->info().kind != VertexKind::Feature && v->info().kind != VertexKind::Far)
+      vertices.push_back(v);
+  std::sort(vertices.begin(), vertices.end(),
+            [](VertexHandle a, VertexHandle b) { return a->info().id < b->info().id; });
+
+  // Jacobi: every target from the positions before any vertex of the pass moves.
+  std::vector<Move> moves;
+  for (VertexHandle v : vertices)
+  {
+    const VertexRing ring = restrictedRing(tr, v);
+    if (ring.tets.empty())
+      continue;
+    ++report.movable;
+    if (!v->info().locked &&
+        std::all_of(ring.tets.begin(), ring.tets.end(), [&](CellHandle c) { return isExcellent(c); }))
+      v->info().locked = true;
+    if (v->info().locked)
+    {
+      ++report.locked;
+      continue;
+    }
+    if (auto move = planMove(v, ring, criteria))
+      moves.push_back(*move);
+  }
+  for (const Move& m : moves)
+    if (Rdt.moveVertex(m.vertex, m.to.point, m.to.kind, m.to.index))
+    {
+      ++report.moved;
+      report.largestMove = std::max(report.largestMove, m.relative);
+      unlockAround(m.vertex);
+    }
+  return report;
+}
+
+} // namespace isotet::detail

@@ -1,0 +1,94 @@
+// Mesh optimization between refinement batches (paper 2.5, 2.7): one Jacobi pass moves
+// every unlocked vertex towards the target of a move rule, Natural ODT (the paper's) or
+// Lloyd (for comparison), measured in the dynamic sizing's metric, projected back onto
+// the crease or surface it belongs to, through RestrictedDelaunay::moveVertex so that the
+// restricted state stays true after every move.
+#pragma once
+
+#include "MesherTriangulation.h"
+#include "RefinementCriteria.h"
+#include "VertexProjection.h"
+#include "isotet/Mesher.h"
+
+#include <optional>
+#include <vector>
+
+namespace isotet::detail {
+
+class RestrictedDelaunay;
+
+struct OptimizerSettings
+{
+  Optimizer rule = Optimizer::NaturalODT;
+  double lockingMin = 45, lockingMax = 95; ///< degrees: the "excellent" tet interval (2.7)
+  bool preserveTopology = false;
+  /// Moves shorter than this fraction of the vertex's sizing are not made: they change
+  /// no element noticeably and cost a restricted update each.
+  double smallestMove = 0.005;
+};
+
+struct PassReport
+{
+  int movable = 0;          ///< vertices with restricted tets that may move (no feature vertices)
+  int locked = 0;           ///< of those, locked (2.7)
+  int moved = 0;            ///< moves kept
+  double largestMove = 0;   ///< largest move over the vertex's sizing
+};
+
+/// The star of a vertex as the move rules see it: its restricted tets, and the facets of
+/// those through the vertex that bound the restricted region (boundary triangles).
+struct VertexRing
+{
+  std::vector<CellHandle> tets;
+  struct Triangle
+  {
+    Vec3 p, q;      ///< the two other vertices
+    Vec3 inward;    ///< area-weighted normal pointing into its tet
+    double sizing;  ///< mean sizing of its three vertices
+  };
+  std::vector<Triangle> boundary;
+};
+
+VertexRing restrictedRing(const Delaunay& tr, VertexHandle v);
+
+/// Natural ODT target (paper 2.5): (sum w_T c_T - B/2) / sum w_T, with w_T = |T| / h_T^3
+/// and B = 1/6 sum_(i,p,q) N_ipq (|x_i - x_p|^2 + |x_i - x_q|^2) / h^3 over the boundary
+/// triangles. `lambda` multiplies B instead of -1/2 (tests use it to show the sign matters).
+std::optional<Vec3> naturalOdtTarget(VertexHandle v, const VertexRing& ring, double lambda = -0.5);
+/// Lloyd target: centroid of the vertex's Voronoi cell, only for a complete ring of
+/// restricted tets (boundary vertices stay fixed).
+std::optional<Vec3> lloydTarget(const Delaunay& tr, VertexHandle v, const VertexRing& ring);
+/// ODT energy of eq. (1) over the given tets, |T| sum of squared edge lengths / 20 each,
+/// with v placed at x and weighted by 1 / h_T^3; +infinity if one is not positive.
+double localOdtEnergy(VertexHandle v, const Vec3& x, const std::vector<CellHandle>& tets);
+
+class MeshOptimizer
+{
+public:
+  MeshOptimizer(RestrictedDelaunay& rdt, const OptimizerSettings& settings);
+
+  /// One pass: targets for every unlocked movable vertex from the current positions,
+  /// then the moves. Each is shortened by halves, up to three times, while it would
+  /// invert a restricted tet of its ring, raise an interior vertex's ODT energy, or
+  /// stretch an edge of its ring past the sizing of `criteria` (optimization that
+  /// breaks the size criterion only makes refinement insert more vertices).
+  PassReport pass(const ResolvedCriteria& criteria);
+  /// Refinement inserted v: its neighbours may need optimizing again.
+  void unlockAround(VertexHandle v);
+
+private:
+  struct Move
+  {
+    VertexHandle vertex;
+    ProjectedPoint to;
+    double relative;
+  };
+  bool isExcellent(CellHandle c) const;
+  std::optional<Move> planMove(VertexHandle v, const VertexRing& ring, const ResolvedCriteria& criteria) const;
+
+  RestrictedDelaunay& Rdt;
+  OptimizerSettings Settings;
+  VertexProjection Projection;
+};
+
+} // namespace isotet::detail

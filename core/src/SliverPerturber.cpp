@@ -1,0 +1,351 @@
+#include "SliverPerturber.h"
+
+#include "BadElements.h"
+#include "SizingField.h"
+#include "isotet/Mesher.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+namespace isotet::detail {
+
+namespace {
+
+std::array<Vec3, 4> pointsWith(CellHandle c, VertexHandle moved, const Vec3& at)
+{
+  std::array<Vec3, 4> p;
+  for (int i = 0; i < 4; ++i)
+    p[i] = c->vertex(i) == moved ? at : toVec(c->vertex(i)->point());
+  return p;
+}
+
+double minDihedralOf(const std::array<Vec3, 4>& p)
+{
+  return dihedralAngleRange(p[0], p[1], p[2], p[3])[0];
+}
+
+double squaredCircumradius(const std::array<Vec3, 4>& p)
+{
+  const Point c = CGAL::circumcenter(toPoint(p[0]), toPoint(p[1]), toPoint(p[2]), toPoint(p[3]));
+  const Vec3 d = toVec(c) - p[0];
+  return dot(d, d);
+}
+
+/// Gradient of the squared circumradius with respect to vertex k, by central
+/// differences at a step small against the tet.
+Vec3 squaredRadiusGradient(std::array<Vec3, 4> p, int k, double h)
+{
+  Vec3 g{0, 0, 0};
+  const Vec3 x = p[k];
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    p[k] = x;
+    p[k][axis] += h;
+    const double up = squaredCircumradius(p);
+    p[k][axis] -= 2 * h;
+    const double down = squaredCircumradius(p);
+    g[axis] = (up - down) / (2 * h);
+  }
+  return g;
+}
+
+/// Gradient of |volume| with respect to vertex k: normal to the opposite face, away from it.
+Vec3 volumeGradient(const std::array<Vec3, 4>& p, int k)
+{
+  const Vec3& a = p[(k + 1) & 3];
+  const Vec3& b = p[(k + 2) & 3];
+  const Vec3& c = p[(k + 3) & 3];
+  Vec3 n = cross(b - a, c - a);
+  if (dot(n, p[k] - a) < 0)
+    n = -1.0 * n;
+  return (1.0 / 6.0) * n;
+}
+
+Vec3 unit(const Vec3& v)
+{
+  const double n = norm(v);
+  return n > 0 ? (1.0 / n) * v : Vec3{0, 0, 0};
+}
+
+bool isMember(const std::vector<CellHandle>& sorted, CellHandle c)
+{
+  return std::binary_search(sorted.begin(), sorted.end(), c);
+}
+
+} // namespace
+
+double minDihedral(CellHandle c)
+{
+  return minDihedralOf(pointsWith(c, VertexHandle(), Vec3{}));
+}
+
+std::vector<CellHandle> findSlivers(const Delaunay& tr, double bound)
+{
+  std::vector<std::pair<double, CellHandle>> found;
+  for (auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c)
+    if (isMeshTet(c))
+    {
+      const double angle = minDihedral(c);
+      if (angle < bound)
+        found.push_back({angle, c});
+    }
+  // Worst first; creation order breaks ties so that runs are reproducible.
+  std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) {
+    return a.first != b.first ? a.first < b.first : a.second->time_stamp() < b.second->time_stamp();
+  });
+  std::vector<CellHandle> slivers;
+  for (const auto& f : found)
+    slivers.push_back(f.second);
+  return slivers;
+}
+
+SliverPerturber::SliverPerturber(RestrictedDelaunay& rdt, const ResolvedCriteria& criteria,
+                                 const PerturbationSettings& settings)
+  : Rdt(rdt)
+  , Criteria(criteria)
+  , Settings(settings)
+  , Projection(rdt, settings.preserveTopology)
+  , Random(settings.seed)
+{
+}
+
+SliverPerturber::Quality SliverPerturber::quality(const std::vector<CellHandle>& cells) const
+{
+  Quality q;
+  const Delaunay& tr = Rdt.triangulation();
+  for (CellHandle c : cells)
+    if (!tr.is_infinite(c) && isMeshTet(c))
+    {
+      const double angle = minDihedral(c);
+      q.worst = std::min(q.worst, angle);
+      if (angle < Settings.sliverBound)
+        ++q.slivers;
+    }
+  return q;
+}
+
+SliverPerturber::RestrictedState SliverPerturber::restrictedState(const std::vector<CellHandle>& sorted) const
+{
+  RestrictedState s;
+  std::vector<VertexHandle> withEdges;
+  for (CellHandle c : sorted)
+    for (int i = 0; i < 4; ++i)
+    {
+      if (c->vertex(i)->info().restrictedEdges > 0)
+        withEdges.push_back(c->vertex(i));
+      const FacetRecord& r = c->info().facets[i];
+      if (!r.restricted)
+        continue;
+      const int weight = isMember(sorted, c->neighbor(i)) ? 1 : 2;
+      s.facetHalves += weight;
+      if (!Rdt.separatesSubdomains(c, i))
+        s.oneSided += weight;
+    }
+  std::sort(withEdges.begin(), withEdges.end());
+  withEdges.erase(std::unique(withEdges.begin(), withEdges.end()), withEdges.end());
+  for (size_t i = 0; i < withEdges.size(); ++i)
+    for (size_t j = i + 1; j < withEdges.size(); ++j)
+      if (Rdt.restrictedEdge(withEdges[i], withEdges[j]))
+        s.edges.push_back(edgeKey(withEdges[i], withEdges[j]));
+  std::sort(s.edges.begin(), s.edges.end());
+  return s;
+}
+
+bool SliverPerturber::meetsCriteria(const std::vector<CellHandle>& cells) const
+{
+  const Delaunay& tr = Rdt.triangulation();
+  for (CellHandle c : cells)
+  {
+    if (tr.is_infinite(c))
+      continue;
+    if (RestrictedDelaunay::isRestrictedTet(c) && tetBadness(c, Criteria) > 1)
+      return false;
+    for (int i = 0; i < 4; ++i)
+      if (c->info().facets[i].restricted && !tr.is_infinite(Facet(c, i)) && facetBadness(c, i, Criteria) > 1)
+        return false;
+  }
+  return true;
+}
+
+std::vector<CellHandle> SliverPerturber::regionOfMove(VertexHandle v, const Point& to) const
+{
+  // The cells a move destroys: v's star and the cells whose circumsphere holds the new
+  // point (CGAL inserts it, then removes v). The new cells fill the same region.
+  const Delaunay& tr = Rdt.triangulation();
+  std::vector<CellHandle> region;
+  tr.incident_cells(v, std::back_inserter(region));
+  Delaunay::Locate_type lt;
+  int li, lj;
+  const CellHandle start = tr.locate(to, lt, li, lj, v->cell());
+  if (lt != Delaunay::VERTEX)
+    tr.find_conflicts(to, start, CGAL::Emptyset_iterator(), std::back_inserter(region));
+  std::sort(region.begin(), region.end());
+  region.erase(std::unique(region.begin(), region.end()), region.end());
+  return region;
+}
+
+bool SliverPerturber::previewRejects(VertexHandle v, const Vec3& to, const Quality& before) const
+{
+  // When the star keeps its combinatorics the move's outcome can be read off without
+  // moving: the star's mesh tets with v at `to` (restricted flags as they are now).
+  // Only a clear loss is rejected here; anything else is decided by a real move.
+  const Delaunay& tr = Rdt.triangulation();
+  std::vector<CellHandle> star;
+  tr.incident_cells(v, std::back_inserter(star));
+  Quality after;
+  for (CellHandle c : star)
+  {
+    if (tr.is_infinite(c) || !isMeshTet(c))
+      continue;
+    const auto p = pointsWith(c, v, to);
+    if (dot(cross(p[1] - p[0], p[2] - p[0]), p[3] - p[0]) <= 0)
+      return false; // the star changes: only a real move tells
+    const double angle = minDihedralOf(p);
+    after.worst = std::min(after.worst, angle);
+    if (angle < Settings.sliverBound)
+      ++after.slivers;
+  }
+  return after.slivers > before.slivers || (after.slivers == before.slivers && after.worst <= before.worst);
+}
+
+bool SliverPerturber::tryMove(VertexHandle v, const VertexSupport& support, const Vec3& wanted)
+{
+  const ProjectedPoint to = Projection.project(support, wanted);
+  const Point from = v->point();
+  if (to.point == from)
+    return false;
+  const VertexKind fromKind = v->info().kind;
+  const int fromIndex = v->info().index;
+
+  const std::vector<CellHandle> region = regionOfMove(v, to.point);
+  const Quality before = quality(region);
+  {
+    std::vector<CellHandle> star;
+    Rdt.triangulation().incident_cells(v, std::back_inserter(star));
+    if (previewRejects(v, toVec(to.point), quality(star)))
+      return false;
+  }
+  const RestrictedState stateBefore = restrictedState(region);
+
+  std::vector<CellHandle> touched;
+  if (!Rdt.moveVertex(v, to.point, to.kind, to.index, &touched))
+    return false;
+  std::sort(touched.begin(), touched.end());
+  const Quality after = quality(touched);
+  const RestrictedState stateAfter = restrictedState(touched);
+  const bool better = after.slivers < before.slivers || (after.slivers == before.slivers && after.worst > before.worst);
+  const bool valid = stateAfter.facetHalves == stateBefore.facetHalves &&
+                     stateAfter.oneSided <= stateBefore.oneSided && stateAfter.edges == stateBefore.edges &&
+                     meetsCriteria(touched);
+  if (better && valid)
+    return true;
+  Rdt.moveVertex(v, from, fromKind, fromIndex);
+  return false;
+}
+
+bool SliverPerturber::perturbVertex(VertexHandle v, CellHandle sliver)
+{
+  const VertexSupport support = Projection.supportOf(v);
+  if (support.kind == VertexKind::Feature || support.kind == VertexKind::Far)
+    return false;
+  const int k = sliver->index(v);
+  const auto p = pointsWith(sliver, VertexHandle(), Vec3{});
+  double shortest = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j)
+      shortest = std::min(shortest, distance(p[i], p[j]));
+  // Steps scale with the local edge length: the sliver's shortest edge and the sizing.
+  const double local = std::min(shortest, SizingField::at(v) > 0 ? SizingField::at(v) : shortest);
+  const Vec3 x = toVec(v->point());
+  const double steps[] = {0.05, 0.1, 0.2};
+
+  // 1. Away from the circumcenter's pull: the squared circumradius grows (Li's move out
+  //    of the sliver's circumsphere). 2. The volume grows.
+  const Vec3 gradients[] = {
+    unit(Projection.tangential(support, x, squaredRadiusGradient(p, k, 1e-4 * shortest))),
+    unit(Projection.tangential(support, x, volumeGradient(p, k))),
+  };
+  for (const Vec3& g : gradients)
+    if (norm(g) > 0)
+      for (double s : steps)
+        if (tryMove(v, support, x + (s * local) * g))
+          return true;
+
+  // 3. Random directions, the step growing with each try.
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  for (int attempt = 0; attempt < 12; ++attempt)
+  {
+    const Vec3 d = unit(Projection.tangential(support, x, Vec3{gauss(Random), gauss(Random), gauss(Random)}));
+    if (norm(d) == 0)
+      continue;
+    const double s = 0.03 * (1 + attempt) * local;
+    if (tryMove(v, support, x + s * d))
+      return true;
+  }
+  return false;
+}
+
+PerturbationReport SliverPerturber::run(ProgressMonitor* monitor)
+{
+  Delaunay& tr = Rdt.triangulation();
+  PerturbationReport report;
+  auto worstAngle = [&] {
+    double worst = 180;
+    for (auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c)
+      if (isMeshTet(c))
+        worst = std::min(worst, minDihedral(c));
+    return worst;
+  };
+  report.worstBefore = worstAngle();
+  std::vector<CellHandle> slivers = findSlivers(tr, Settings.sliverBound);
+  report.found = static_cast<int>(slivers.size());
+  while (!slivers.empty() && report.rounds < Settings.maxRounds)
+  {
+    if (monitor && monitor->abortRequested())
+      break;
+    ++report.rounds;
+    // Vertices are handles that survive every move; cells are not. Each sliver is kept
+    // as its vertices and found again (if it still exists) when its turn comes.
+    std::vector<std::array<VertexHandle, 4>> queue;
+    for (CellHandle c : slivers)
+      queue.push_back({c->vertex(0), c->vertex(1), c->vertex(2), c->vertex(3)});
+    std::set<int> tried;
+    int kept = 0;
+    for (const auto& s : queue)
+    {
+      CellHandle c;
+      int i0, i1, i2, i3;
+      if (!tr.is_cell(s[0], s[1], s[2], s[3], c, i0, i1, i2, i3) || !isMeshTet(c) ||
+          minDihedral(c) >= Settings.sliverBound)
+        continue;
+      // Vertices in creation order: reproducible, and the same vertex order each time.
+      std::array<VertexHandle, 4> order = s;
+      std::sort(order.begin(), order.end(), [](VertexHandle a, VertexHandle b) { return a->info().id < b->info().id; });
+      for (VertexHandle v : order)
+      {
+        if (!tried.insert(v->info().id).second)
+          continue;
+        if (!tr.is_cell(s[0], s[1], s[2], s[3], c, i0, i1, i2, i3))
+          break;
+        if (perturbVertex(v, c))
+        {
+          ++kept;
+          break;
+        }
+      }
+    }
+    report.moves += kept;
+    slivers = findSlivers(tr, Settings.sliverBound);
+    if (monitor)
+      monitor->progress("perturbation", report.rounds,
+                        std::min(1.0, static_cast<double>(report.rounds) / Settings.maxRounds));
+    if (kept == 0)
+      break;
+  }
+  report.left = static_cast<int>(slivers.size());
+  report.worstAfter = worstAngle();
+  return report;
+}
+
+} // namespace isotet::detail
