@@ -28,7 +28,8 @@ struct VertexInfo
   double creaseDistance = -1; ///< distance to the nearest crease; < 0 until first needed
   int restrictedEdges = 0;    ///< incident restricted edges: lets most edge look-ups be skipped
   double sizing = 0;          ///< dynamic K-Lipschitz sizing (paper 2.5); 0 until SizingField::update
-  bool locked = false;        ///< paper 2.7: all incident restricted tets excellent; not optimized
+  bool locked = false;        ///< not optimized until a neighbour is inserted or moved: its restricted
+                              ///< tets are all excellent (paper 2.7), or its last planned move was nil
 };
 
 /// Restricted state of one facet, stored on both cells that share it.

@@ -1,5 +1,6 @@
 #include "Optimizer.h"
 
+#include "BadElements.h"
 #include "RestrictedDelaunay.h"
 #include "SizingField.h"
 
@@ -24,7 +25,8 @@ std::array<Vec3, 4> cellPoints(CellHandle c, VertexHandle moved, const Vec3& at)
   return p;
 }
 
-double cube(double x) { return x * x * x; }
+/// Density of the sizing's metric: a volume measured in it is |T| / h^3 (paper 2.5).
+double density(double h) { return h > 0 ? 1.0 / (h * h * h) : 1.0; }
 
 } // namespace
 
@@ -59,7 +61,7 @@ VertexRing restrictedRing(const Delaunay& tr, VertexHandle v)
       t.inward = 0.5 * cross(t.p - x, t.q - x);
       if (dot(t.inward, toVec(c->vertex(k)->point()) - x) < 0)
         t.inward = -1.0 * t.inward;
-      t.sizing = (SizingField::at(v) + SizingField::at(others[0]) + SizingField::at(others[1])) / 3.0;
+      t.sizing = SizingField::inTet(c); // its tet's: the face terms must weigh as the volumes do
       ring.boundary.push_back(t);
     }
   }
@@ -75,7 +77,7 @@ std::optional<Vec3> naturalOdtTarget(VertexHandle v, const VertexRing& ring, dou
   {
     const auto p = cellPoints(c, v, x);
     const double h = SizingField::inTet(c);
-    const double w = std::abs(signedVolume(p[0], p[1], p[2], p[3])) / (h > 0 ? cube(h) : 1.0);
+    const double w = std::abs(signedVolume(p[0], p[1], p[2], p[3])) * density(h);
     const Vec3 center = toVec(c->info().circumcenter);
     // A flat tet (cocircular points on a plane) has no usable circumcenter; it weighs nothing.
     if (!(w > 0) || !std::isfinite(center[0] + center[1] + center[2]))
@@ -89,7 +91,7 @@ std::optional<Vec3> naturalOdtTarget(VertexHandle v, const VertexRing& ring, dou
   for (const VertexRing::Triangle& t : ring.boundary)
   {
     const double spokes = dot(x - t.p, x - t.p) + dot(x - t.q, x - t.q);
-    b = b + (spokes / (t.sizing > 0 ? cube(t.sizing) : 1.0)) * t.inward;
+    b = b + (spokes * density(t.sizing)) * t.inward;
   }
   b = (1.0 / 6.0) * b;
   const Vec3 target = (1.0 / weight) * (sum + lambda * b);
@@ -149,7 +151,7 @@ double localOdtEnergy(VertexHandle v, const Vec3& x, const std::vector<CellHandl
       for (int j = i + 1; j < 4; ++j)
         lengths += dot(p[i] - p[j], p[i] - p[j]);
     const double h = SizingField::inTet(c);
-    energy += volume * lengths / 20.0 / (h > 0 ? cube(h) : 1.0);
+    energy += volume * lengths / 20.0 * density(h);
   }
   return energy;
 }
@@ -166,6 +168,26 @@ bool MeshOptimizer::isExcellent(CellHandle c) const
   const auto range = dihedralAngleRange(toVec(c->vertex(0)->point()), toVec(c->vertex(1)->point()),
                                         toVec(c->vertex(2)->point()), toVec(c->vertex(3)->point()));
   return range[0] >= Settings.lockingMin && range[1] <= Settings.lockingMax;
+}
+
+int MeshOptimizer::badFacetsAround(VertexHandle v, const ResolvedCriteria& criteria) const
+{
+  const Delaunay& tr = Rdt.triangulation();
+  std::vector<CellHandle> star;
+  tr.incident_cells(v, std::back_inserter(star));
+  int bad = 0;
+  for (CellHandle c : star)
+    for (int i = 0; i < 4; ++i)
+    {
+      const CellHandle n = c->neighbor(i);
+      // Each facet through v once: from the cell that is first in creation order.
+      if (c->vertex(i) == v || !c->info().facets[i].restricted || tr.is_infinite(Facet(c, i)) ||
+          (n->has_vertex(v) && n->time_stamp() < c->time_stamp()))
+        continue;
+      if (facetBadness(c, i, criteria) > 1)
+        ++bad;
+    }
+  return bad;
 }
 
 void MeshOptimizer::unlockAround(VertexHandle v)
@@ -264,16 +286,35 @@ PassReport MeshOptimizer::pass(const ResolvedCriteria& criteria)
       ++report.locked;
       continue;
     }
+    // A vertex that stays (its target is where it is, or every step was refused) is
+    // settled: like an excellent one it waits for a neighbour to be inserted or moved.
     if (auto move = planMove(v, ring, criteria))
       moves.push_back(*move);
+    else
+      v->info().locked = true;
   }
   for (const Move& m : moves)
-    if (Rdt.moveVertex(m.vertex, m.to.point, m.to.kind, m.to.index))
+  {
+    const VertexHandle v = m.vertex;
+    const bool onBoundary = m.to.kind != VertexKind::Interior || v->info().kind != VertexKind::Interior;
+    const int badBefore = onBoundary ? badFacetsAround(v, criteria) : 0;
+    const Point from = v->point();
+    const VertexKind fromKind = v->info().kind;
+    const int fromIndex = v->info().index;
+    if (!Rdt.moveVertex(v, m.to.point, m.to.kind, m.to.index))
+      continue;
+    // The surface is where the approximation bound lives: a boundary move that leaves
+    // more bad restricted facets around its vertex would only be refined again.
+    if (onBoundary && badFacetsAround(v, criteria) > badBefore)
     {
-      ++report.moved;
-      report.largestMove = std::max(report.largestMove, m.relative);
-      unlockAround(m.vertex);
+      Rdt.moveVertex(v, from, fromKind, fromIndex);
+      v->info().locked = true;
+      continue;
     }
+    ++report.moved;
+    report.largestMove = std::max(report.largestMove, m.relative);
+    unlockAround(v);
+  }
   return report;
 }
 

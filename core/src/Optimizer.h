@@ -24,13 +24,13 @@ struct OptimizerSettings
   bool preserveTopology = false;
   /// Moves shorter than this fraction of the vertex's sizing are not made: they change
   /// no element noticeably and cost a restricted update each.
-  double smallestMove = 0.005;
+  double smallestMove = 0.02;
 };
 
 struct PassReport
 {
   int movable = 0;          ///< vertices with restricted tets that may move (no feature vertices)
-  int locked = 0;           ///< of those, locked (2.7)
+  int locked = 0;           ///< of those, locked: excellent (2.7) or settled by an earlier pass
   int moved = 0;            ///< moves kept
   double largestMove = 0;   ///< largest move over the vertex's sizing
 };
@@ -84,6 +84,7 @@ private:
     double relative;
   };
   bool isExcellent(CellHandle c) const;
+  int badFacetsAround(VertexHandle v, const ResolvedCriteria& criteria) const;
   std::optional<Move> planMove(VertexHandle v, const VertexRing& ring, const ResolvedCriteria& criteria) const;
 
   RestrictedDelaunay& Rdt;

@@ -73,6 +73,12 @@ bool isMember(const std::vector<CellHandle>& sorted, CellHandle c)
   return std::binary_search(sorted.begin(), sorted.end(), c);
 }
 
+/// Random moves tried per vertex once both gradients failed.
+constexpr int RandomAttempts = 30;
+/// Degrees by which a move must raise the worst angle of its region when the number of
+/// slivers there stays the same.
+constexpr double WorstAngleGain = 1.0;
+
 } // namespace
 
 double minDihedral(CellHandle c)
@@ -206,7 +212,8 @@ bool SliverPerturber::previewRejects(VertexHandle v, const Vec3& to, const Quali
     if (angle < Settings.sliverBound)
       ++after.slivers;
   }
-  return after.slivers > before.slivers || (after.slivers == before.slivers && after.worst <= before.worst);
+  return after.slivers > before.slivers ||
+         (after.slivers == before.slivers && after.worst <= before.worst + WorstAngleGain);
 }
 
 bool SliverPerturber::tryMove(VertexHandle v, const VertexSupport& support, const Vec3& wanted)
@@ -234,7 +241,10 @@ bool SliverPerturber::tryMove(VertexHandle v, const VertexSupport& support, cons
   std::sort(touched.begin(), touched.end());
   const Quality after = quality(touched);
   const RestrictedState stateAfter = restrictedState(touched);
-  const bool better = after.slivers < before.slivers || (after.slivers == before.slivers && after.worst > before.worst);
+  // As many slivers but a better worst one counts only by a clear margin: tiny gains
+  // would spend the rounds without removing slivers.
+  const bool better = after.slivers < before.slivers ||
+                      (after.slivers == before.slivers && after.worst > before.worst + WorstAngleGain);
   const bool valid = stateAfter.facetHalves == stateBefore.facetHalves &&
                      stateAfter.oneSided <= stateBefore.oneSided && stateAfter.edges == stateBefore.edges &&
                      meetsCriteria(touched);
@@ -258,7 +268,7 @@ bool SliverPerturber::perturbVertex(VertexHandle v, CellHandle sliver)
   // Steps scale with the local edge length: the sliver's shortest edge and the sizing.
   const double local = std::min(shortest, SizingField::at(v) > 0 ? SizingField::at(v) : shortest);
   const Vec3 x = toVec(v->point());
-  const double steps[] = {0.05, 0.1, 0.2};
+  const double steps[] = {0.02, 0.05, 0.1, 0.2, 0.3};
 
   // 1. Away from the circumcenter's pull: the squared circumradius grows (Li's move out
   //    of the sliver's circumsphere). 2. The volume grows.
@@ -272,14 +282,14 @@ bool SliverPerturber::perturbVertex(VertexHandle v, CellHandle sliver)
         if (tryMove(v, support, x + (s * local) * g))
           return true;
 
-  // 3. Random directions, the step growing with each try.
+  // 3. Random directions, the step cycling from small to a third of the local length.
   std::normal_distribution<double> gauss(0.0, 1.0);
-  for (int attempt = 0; attempt < 12; ++attempt)
+  for (int attempt = 0; attempt < RandomAttempts; ++attempt)
   {
     const Vec3 d = unit(Projection.tangential(support, x, Vec3{gauss(Random), gauss(Random), gauss(Random)}));
     if (norm(d) == 0)
       continue;
-    const double s = 0.03 * (1 + attempt) * local;
+    const double s = 0.01 * (1 + attempt % 10) * (1 + attempt / 10) * local;
     if (tryMove(v, support, x + s * d))
       return true;
   }
