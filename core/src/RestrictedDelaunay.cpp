@@ -330,6 +330,7 @@ bool RestrictedDelaunay::moveVertex(VertexHandle v, const Point& p, VertexKind k
   if (starStaysDelaunay(v, p))
   {
     v->set_point(p);
+    ++InPlaceMoves;
     Tr.incident_cells(v, std::back_inserter(fresh));
   }
   else

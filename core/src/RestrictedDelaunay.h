@@ -53,6 +53,8 @@ public:
   /// cells recomputed (all alive on return).
   bool moveVertex(VertexHandle v, const Point& p, VertexKind kind, int index,
                   std::vector<CellHandle>* touched = nullptr);
+  /// Moves so far that set the point in place (the star stayed Delaunay, no new cells).
+  long inPlaceMoves() const { return InPlaceMoves; }
   /// Marks the cells incident to v for recomputation by the next update() and resets
   /// the vertex's caches; for a caller that changed v's point itself.
   void invalidateStar(VertexHandle v);
@@ -101,6 +103,7 @@ private:
   const SurfaceOracle& Oracle;
   CreaseDistance DistanceToCreases;
   unsigned Epoch = 0;
+  long InPlaceMoves = 0;
   std::map<EdgeKey, EdgeRecord> Edges;
 };
 
