@@ -278,7 +278,12 @@ TetMesh extractMesh(const Delaunay& tr, const SurfaceOracle& oracle, const Simil
       const CellHandle n = c->neighbor(i);
       const bool neighbourOutput = isOutput(n);
       if (neighbourOutput && n->info().subdomain == c->info().subdomain)
+      {
+        // Counted from the side of the cell created first, so once.
+        if (c->info().facets[i].restricted && c->time_stamp() < n->time_stamp())
+          ++mesh.stats.restrictedFacetsInside;
         continue;
+      }
       // An interface between two sub-domains is written once, from the lower id's side.
       if (neighbourOutput && n->info().subdomain < c->info().subdomain)
         continue;
@@ -293,6 +298,7 @@ TetMesh extractMesh(const Delaunay& tr, const SurfaceOracle& oracle, const Simil
         mesh.boundaryPatch.push_back(r.patch);
       else
       {
+        ++mesh.stats.boundaryFacetsNotRestricted;
         const Vec3 centroid = (1.0 / 3.0) * (toVec(f[0]->point()) + toVec(f[1]->point()) + toVec(f[2]->point()));
         mesh.boundaryPatch.push_back(oracle.closestOnSurface(centroid).feature);
       }
@@ -414,6 +420,8 @@ TetMesh meshInCanonicalFrame(const InputComplex& complex, const Criteria& criter
   }
   rdt.update();
   TetMesh mesh = extractMesh(tr, oracle, frame, stats.droppedTets);
+  stats.boundaryFacetsNotRestricted = mesh.stats.boundaryFacetsNotRestricted;
+  stats.restrictedFacetsInside = mesh.stats.restrictedFacetsInside;
   mesh.stats = stats;
   if (monitor)
     monitor->progress("refinement", stats.rounds, 1.0);

@@ -264,4 +264,64 @@ inline void expectValidMesh(const TetMesh& m)
   EXPECT_EQ(m.boundaryPatch.size(), m.boundaryTriangles.size());
 }
 
+inline double worstMinDihedral(const TetMesh& m)
+{
+  double worst = 180;
+  for (const auto& t : m.tets)
+    worst = std::min(worst, dihedralAngleRange(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]])[0]);
+  return worst;
+}
+
+inline int countTetsUnder(const TetMesh& m, double degrees)
+{
+  int n = 0;
+  for (const auto& t : m.tets)
+    n += dihedralAngleRange(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]])[0] < degrees;
+  return n;
+}
+
+/// Output vertices against the input: dimension 2 on the surface, 1 on their crease,
+/// 0 exactly a feature vertex; within `tolerance`. Returns how many are off.
+inline int countVerticesOffTheirSupport(const TetMesh& m, const InputComplex& complex, const SurfaceOracle& oracle,
+                                        double tolerance)
+{
+  int off = 0;
+  for (size_t i = 0; i < m.points.size(); ++i)
+  {
+    const Vec3& x = m.points[i];
+    switch (m.pointDimension[i])
+    {
+    case 2: off += oracle.closestOnSurface(x).distance > tolerance; break;
+    case 1: off += oracle.closestOnCrease(x, m.pointFeatureIndex[i]).distance > tolerance; break;
+    case 0:
+    {
+      bool found = false;
+      for (const auto& f : complex.featureVertices())
+        found |= distance(complex.points()[f.vertex], x) <= tolerance;
+      off += !found;
+      break;
+    }
+    default: break;
+    }
+  }
+  return off;
+}
+
+/// The criteria of paper 2.2 on the output: no edge longer than the sizing, tets and
+/// boundary triangles within their radius-edge bounds.
+inline void expectCriteriaMet(const TetMesh& m, const Criteria& criteria, double size)
+{
+  EXPECT_LE(worstEdgeOverSizing(m, [&](const Vec3& x) { return criteria.sizingField ? criteria.sizingField(x) : size; }),
+            1 + 1e-9);
+  double worstFacet = 0, worstTet = 0;
+  for (const auto& t : m.boundaryTriangles)
+    worstFacet = std::max(worstFacet, triangleRadiusEdge(m.points[t[0]], m.points[t[1]], m.points[t[2]]));
+  for (const auto& t : m.tets)
+    worstTet = std::max(worstTet, radiusEdgeRatio(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]));
+  if (criteria.facetShapeBound > 0)
+    EXPECT_LE(worstFacet, criteria.facetShapeBound * (1 + 1e-9));
+  if (criteria.tetShapeBound > 0)
+    EXPECT_LE(worstTet, criteria.tetShapeBound * (1 + 1e-9));
+}
+
 } // namespace isotet::testing

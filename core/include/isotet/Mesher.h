@@ -89,6 +89,10 @@ struct MeshStatistics
   int sliversLeft = 0;          ///< still under the bound after perturbation
   int perturbationMoves = 0;    ///< vertex moves kept by the perturbation
   int droppedTets = 0;          ///< restricted tets left out of the output as not positively oriented
+  /// The output boundary against the restricted surface (paper 2.4): boundary facets
+  /// whose dual Voronoi edge misses the surface, and restricted facets inside the mesh.
+  int boundaryFacetsNotRestricted = 0;
+  int restrictedFacetsInside = 0;
 };
 
 /// The restricted Delaunay triangulation as plain arrays.
