@@ -1,8 +1,9 @@
-# isotet-bench-refinement: IsoTet's refinement alone against CGAL's make_mesh_3 with
-# refinement only, on the shared models. A measurement program, not a test; CGAL Mesh_3
-# is linked here only as the peer, never by the product.
+# isotet-bench: IsoTet (refinement alone, with Lloyd or Natural ODT, the full pipeline)
+# against CGAL's make_mesh_3 (refinement alone, with ODT, with ODT, perturbation and
+# exudation) on the shared models. A measurement program, not a test; CGAL Mesh_3 is
+# linked here only as the peer, never by the product.
 #
-# Inside the IsoTet build: add_subdirectory(bench) from testing/CMakeLists.txt.
+# Inside the IsoTet build: -DISOTET_BUILD_BENCHMARKS=ON (testing/CMakeLists.txt adds this folder).
 # Standalone:  cmake -S testing/bench -B build-bench -G Ninja && cmake --build build-bench
 cmake_minimum_required(VERSION 3.16)
 if(NOT TARGET IsoTet::Core)
@@ -18,6 +19,6 @@ if(NOT TARGET IsoTet::Core)
 endif()
 
 find_package(CGAL REQUIRED)
-add_executable(isotet-bench-refinement isotet-bench-refinement.cpp)
-target_link_libraries(isotet-bench-refinement PRIVATE IsoTet::Core CGAL::CGAL)
-target_compile_definitions(isotet-bench-refinement PRIVATE ISOTET_SHARED_DATA_DIR="${ISOTET_SHARED_DATA_DIR}")
+add_executable(isotet-bench isotet-bench.cpp)
+target_link_libraries(isotet-bench PRIVATE IsoTet::Core CGAL::CGAL)
+target_compile_definitions(isotet-bench PRIVATE ISOTET_SHARED_DATA_DIR="${ISOTET_SHARED_DATA_DIR}")

@@ -1,19 +1,28 @@
-// Refinement alone, IsoTet (paper 2.2-2.4) against CGAL Mesh_3 (make_mesh_3 without
-// perturbation and exudation), at criteria mapped as printed. Each mesher runs in a
-// forked child so that peak memory (ru_maxrss of the child) is its own.
+// IsoTet against CGAL Mesh_3 (make_mesh_3) on the shared models, side by side: IsoTet's
+// refinement alone, interleaved with Lloyd or Natural ODT, and the full pipeline (paper
+// 2.2-2.6); CGAL's refinement alone (literal and radius-matched sizes), with ODT, and with
+// ODT, perturbation and exudation. Criteria are mapped as printed. Every row goes through
+// the same quality routine. Each mesher runs in a forked child so that its time and peak
+// memory are its own.
 //
-//   isotet-bench-refinement [--size F] [--approx F] [--ratio S] [model.off ...]
+//   isotet-bench [--size F] [--approx F] [--ratio S] [--seed N] [--cgal-time-limit T]
+//                [--rows LIST] [model.off ...]
 // F are fractions of the model's bounding-box diagonal (defaults 0.05, 0.002), S the
-// radius-edge bound for facets and tets (default 2).
+// radius-edge bound for facets and tets (default 2), T seconds for each of CGAL's ODT,
+// perturbation and exudation (default 0: no limit), LIST comma-separated row names.
 #include "isotet/InputComplex.h"
 #include "isotet/Mesher.h"
 #include "isotet/SurfaceIO.h"
 
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Mesh_complex_3_in_triangulation_3.h>
 #include <CGAL/Mesh_criteria_3.h>
 #include <CGAL/Mesh_triangulation_3.h>
 #include <CGAL/Polyhedral_mesh_domain_with_features_3.h>
+#include <CGAL/Random.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/make_mesh_3.h>
 
@@ -21,47 +30,125 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
-#include <set>
+#include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
 namespace {
 
+/// What every row is measured on: the tets and the boundary triangles, as plain arrays.
+struct PlainMesh
+{
+  std::vector<isotet::Vec3> points;
+  std::vector<std::array<int, 4>> tets;
+  std::vector<std::array<int, 3>> boundary;
+};
+
 struct Result
 {
   bool ok = false;
-  long vertices = 0, tets = 0, under10 = 0;
-  double minDihedral = 180, maxEdgeOverL = 0, seconds = 0;
+  long vertices = 0, tets = 0, boundaryTriangles = 0, under5 = 0, under10 = 0, under15 = 0;
+  double minDihedral = 180, maxDihedral = 0, maxEdgeOverL = 0;
+  double hausdorff = 0; ///< two-sided, over the bbox diagonal
+  double seconds = 0;
   long peakKb = 0;
-  char message[160] = {};
+  char message[200] = {};
 };
 
 struct Setup
 {
   isotet::SurfaceInput surface;
   double diagonal = 0, size = 0, approximation = 0, ratio = 2;
+  unsigned seed = 0;
+  double cgalTimeLimit = 0;
 };
 
-void addTet(Result& r, const isotet::Vec3& a, const isotet::Vec3& b, const isotet::Vec3& c, const isotet::Vec3& d,
-            double size)
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+/// Largest distance from the vertices and centroids of `from` to the triangles of `to`.
+double oneSidedDistance(const std::vector<K::Triangle_3>& from, const std::vector<K::Triangle_3>& to)
 {
-  const auto range = isotet::dihedralAngleRange(a, b, c, d);
-  r.minDihedral = std::min(r.minDihedral, range[0]);
-  r.under10 += range[0] < 10;
-  ++r.tets;
-  const isotet::Vec3 p[4] = {a, b, c, d};
-  for (int i = 0; i < 4; ++i)
-    for (int j = i + 1; j < 4; ++j)
-      r.maxEdgeOverL = std::max(r.maxEdgeOverL, isotet::distance(p[i], p[j]) / size);
+  using Primitive = CGAL::AABB_triangle_primitive<K, std::vector<K::Triangle_3>::const_iterator>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
+  if (from.empty() || to.empty())
+    return std::numeric_limits<double>::infinity();
+  Tree tree(to.begin(), to.end());
+  tree.accelerate_distance_queries();
+  double worst = 0;
+  for (const K::Triangle_3& t : from)
+  {
+    for (int i = 0; i < 3; ++i)
+      worst = std::max(worst, tree.squared_distance(t[i]));
+    worst = std::max(worst, tree.squared_distance(CGAL::centroid(t[0], t[1], t[2])));
+  }
+  return std::sqrt(worst);
 }
 
-Result runIsoTet(const Setup& s)
+std::vector<K::Triangle_3> triangles(const std::vector<isotet::Vec3>& points,
+                                     const std::vector<std::array<int, 3>>& faces)
+{
+  auto point = [&](int i) { return K::Point_3(points[i][0], points[i][1], points[i][2]); };
+  std::vector<K::Triangle_3> out;
+  out.reserve(faces.size());
+  for (const auto& f : faces)
+    out.emplace_back(point(f[0]), point(f[1]), point(f[2]));
+  return out;
+}
+
+/// The one quality routine: counts, dihedral angles, longest edge, Hausdorff distance.
+void measure(Result& r, const PlainMesh& m, const Setup& s)
+{
+  std::vector<char> used(m.points.size(), 0);
+  for (const auto& t : m.tets)
+  {
+    const isotet::Vec3 p[4] = {m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]};
+    const auto range = isotet::dihedralAngleRange(p[0], p[1], p[2], p[3]);
+    r.minDihedral = std::min(r.minDihedral, range[0]);
+    r.maxDihedral = std::max(r.maxDihedral, range[1]);
+    r.under5 += range[0] < 5;
+    r.under10 += range[0] < 10;
+    r.under15 += range[0] < 15;
+    for (int i = 0; i < 4; ++i)
+    {
+      used[t[i]] = 1;
+      for (int j = i + 1; j < 4; ++j)
+        r.maxEdgeOverL = std::max(r.maxEdgeOverL, isotet::distance(p[i], p[j]) / s.size);
+    }
+  }
+  r.tets = static_cast<long>(m.tets.size());
+  r.vertices = static_cast<long>(std::count(used.begin(), used.end(), 1));
+  r.boundaryTriangles = static_cast<long>(m.boundary.size());
+
+  std::vector<std::array<int, 3>> inputFaces;
+  for (const auto& f : s.surface.faces)
+    inputFaces.push_back({f[0], f[1], f[2]});
+  const std::vector<K::Triangle_3> input = triangles(s.surface.points, inputFaces);
+  const std::vector<K::Triangle_3> output = triangles(m.points, m.boundary);
+  r.hausdorff = std::max(oneSidedDistance(input, output), oneSidedDistance(output, input)) / s.diagonal;
+  r.ok = true;
+}
+
+long peakKbNow()
+{
+  struct rusage usage;
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss;
+}
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+Result runIsoTet(const Setup& s, const isotet::MeshOptions& options)
 {
   Result r;
+  const auto start = Clock::now();
   isotet::SurfaceInput input = s.surface;
   input.sharpEdges = isotet::detectSharpEdges(input.points, input.faces, 60);
   const isotet::InputComplex complex = isotet::InputComplex::build(input);
@@ -70,19 +157,24 @@ Result runIsoTet(const Setup& s)
   criteria.approximationError = s.approximation;
   criteria.facetShapeBound = s.ratio;
   criteria.tetShapeBound = s.ratio;
-  const auto start = std::chrono::steady_clock::now();
-  const isotet::TetMesh m = isotet::generateMesh(complex, criteria, isotet::MeshOptions{});
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  r.vertices = static_cast<long>(m.points.size());
-  for (const auto& t : m.tets)
-    addTet(r, m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]], s.size);
-  r.ok = true;
-  if (m.stats.hitVertexLimit || m.stats.hitRoundLimit || m.stats.remainingBadElements)
-    std::snprintf(r.message, sizeof r.message, "stopped with %d bad elements", m.stats.remainingBadElements);
+  isotet::TetMesh m = isotet::generateMesh(complex, criteria, options);
+  r.seconds = secondsSince(start);
+  r.peakKb = peakKbNow();
+  PlainMesh plain{std::move(m.points), std::move(m.tets), std::move(m.boundaryTriangles)};
+  measure(r, plain, s);
+  const auto& st = m.stats;
+  if (st.hitVertexLimit || st.hitRoundLimit || st.remainingBadElements)
+    std::snprintf(r.message, sizeof r.message, "stopped with %d bad elements%s%s", st.remainingBadElements,
+                  st.hitVertexLimit ? ", vertex limit" : "", st.hitRoundLimit ? ", round limit" : "");
+  if (st.droppedTets)
+  {
+    const size_t n = std::strlen(r.message);
+    std::snprintf(r.message + n, sizeof r.message - n, "%s%d tets dropped as not positively oriented",
+                  n ? "; " : "", st.droppedTets);
+  }
   return r;
 }
 
-using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using SurfaceMesh = CGAL::Surface_mesh<K::Point_3>;
 using Domain = CGAL::Polyhedral_mesh_domain_with_features_3<K, SurfaceMesh>;
 using Tr = CGAL::Mesh_triangulation_3<Domain, CGAL::Default, CGAL::Sequential_tag>::type;
@@ -92,12 +184,20 @@ using MeshCriteria = CGAL::Mesh_criteria_3<Tr>;
 /// CGAL's facet_angle bounds the smallest angle; a radius-edge ratio s allows down to asin(1 / (2 s)).
 double facetAngleFor(double ratio) { return std::asin(1.0 / (2.0 * ratio)) * 180.0 / std::acos(-1.0); }
 
-/// radiusFactor scales CGAL's facet and cell size bounds (circumradii): 1 gives the
-/// literal mapping; the "matched" run uses the circumradius of an equilateral triangle
-/// (L / sqrt 3) and of a regular tet (L sqrt 6 / 4) of edge L.
-Result runCgal(const Setup& s, bool matchedRadii)
+enum class CgalStages
+{
+  Refine,
+  Odt,
+  OdtPerturbExude,
+};
+
+/// matchedRadii scales CGAL's facet and cell size bounds (circumradii): false gives the
+/// literal mapping; true uses the circumradius of an equilateral triangle (L / sqrt 3)
+/// and of a regular tet (L sqrt 6 / 4) of edge L.
+Result runCgal(const Setup& s, bool matchedRadii, CgalStages stages)
 {
   Result r;
+  CGAL::get_default_random() = CGAL::Random(s.seed);
   SurfaceMesh sm;
   std::vector<SurfaceMesh::Vertex_index> v;
   for (const auto& p : s.surface.points)
@@ -105,7 +205,7 @@ Result runCgal(const Setup& s, bool matchedRadii)
   for (const auto& f : s.surface.faces)
     sm.add_face(v[f[0]], v[f[1]], v[f[2]]);
   namespace params = CGAL::parameters;
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = Clock::now();
   Domain domain(sm);
   domain.detect_features(60);
   const double facetSize = matchedRadii ? s.size / std::sqrt(3.0) : s.size;
@@ -113,23 +213,42 @@ Result runCgal(const Setup& s, bool matchedRadii)
   MeshCriteria criteria(params::edge_size = s.size, params::facet_angle = facetAngleFor(s.ratio),
                         params::facet_size = facetSize, params::facet_distance = s.approximation,
                         params::cell_radius_edge_ratio = s.ratio, params::cell_size = cellSize);
-  const C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, params::no_perturb(), params::no_exude());
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::set<Tr::Vertex_handle> used;
-  auto vec = [](const Tr::Bare_point& p) { return isotet::Vec3{p.x(), p.y(), p.z()}; };
+  const double limit = s.cgalTimeLimit;
+  const C3t3 c3t3 = [&] {
+    if (stages == CgalStages::Refine)
+      return CGAL::make_mesh_3<C3t3>(domain, criteria, params::no_perturb(), params::no_exude());
+    if (stages == CgalStages::Odt)
+      return CGAL::make_mesh_3<C3t3>(domain, criteria, params::odt(params::time_limit = limit),
+                                     params::no_perturb(), params::no_exude());
+    return CGAL::make_mesh_3<C3t3>(domain, criteria, params::odt(params::time_limit = limit),
+                                   params::perturb(params::time_limit = limit),
+                                   params::exude(params::time_limit = limit));
+  }();
+  r.seconds = secondsSince(start);
+  r.peakKb = peakKbNow();
+
+  PlainMesh m;
+  std::map<Tr::Vertex_handle, int> index;
   const Tr& tr = c3t3.triangulation();
+  auto indexOf = [&](const Tr::Vertex_handle& vh) {
+    const auto it = index.find(vh);
+    if (it != index.end())
+      return it->second;
+    const auto& p = tr.point(vh).point();
+    m.points.push_back({p.x(), p.y(), p.z()});
+    return index[vh] = static_cast<int>(m.points.size()) - 1;
+  };
   for (auto c = c3t3.cells_in_complex_begin(); c != c3t3.cells_in_complex_end(); ++c)
+    m.tets.push_back({indexOf(c->vertex(0)), indexOf(c->vertex(1)), indexOf(c->vertex(2)), indexOf(c->vertex(3))});
+  for (auto f = c3t3.facets_in_complex_begin(); f != c3t3.facets_in_complex_end(); ++f)
   {
-    isotet::Vec3 p[4];
-    for (int i = 0; i < 4; ++i)
-    {
-      used.insert(c->vertex(i));
-      p[i] = vec(tr.point(c, i).point());
-    }
-    addTet(r, p[0], p[1], p[2], p[3], s.size);
+    std::array<int, 3> t;
+    for (int j = 0, k = 0; j < 4; ++j)
+      if (j != f->second)
+        t[k++] = indexOf(f->first->vertex(j));
+    m.boundary.push_back(t);
   }
-  r.vertices = static_cast<long>(used.size());
-  r.ok = true;
+  measure(r, m, s);
   return r;
 }
 
@@ -141,6 +260,7 @@ Result inChild(F f)
   if (pipe(fd) != 0)
     return {};
   std::fflush(stdout);
+  std::fflush(stderr);
   const pid_t pid = fork();
   if (pid == 0)
   {
@@ -152,6 +272,7 @@ Result inChild(F f)
     }
     catch (const std::exception& e)
     {
+      r = Result{};
       std::snprintf(r.message, sizeof r.message, "failed: %s", e.what());
     }
     const ssize_t written = write(fd[1], &r, sizeof r);
@@ -162,59 +283,159 @@ Result inChild(F f)
   const ssize_t got = read(fd[0], &r, sizeof r);
   close(fd[0]);
   int status = 0;
-  struct rusage usage;
-  wait4(pid, &status, 0, &usage);
+  waitpid(pid, &status, 0);
   if (got != static_cast<ssize_t>(sizeof r))
   {
     r = Result{};
     std::snprintf(r.message, sizeof r.message, "child died (status %d)", status);
   }
-  r.peakKb = usage.ru_maxrss;
   return r;
 }
 
-void printRow(const char* who, const Result& r)
+struct Row
 {
-  if (!r.ok)
+  const char* name;  ///< for --rows
+  const char* label; ///< in the table
+};
+
+const Row rows[] = {
+    {"refine", "IsoTet refinement"},
+    {"lloyd", "IsoTet + Lloyd"},
+    {"nodt", "IsoTet + NODT"},
+    {"full", "IsoTet full (NODT + perturb)"},
+    {"cgal-odt", "CGAL ODT"},
+    {"cgal-full", "CGAL ODT + perturb + exude"},
+    {"cgal", "CGAL refinement"},
+    {"cgal-r", "CGAL r refinement"},
+};
+
+Result runRow(const std::string& name, const Setup& s)
+{
+  isotet::MeshOptions options; // defaults: the full pipeline
+  options.seed = s.seed;
+  if (name == "refine" || name == "lloyd" || name == "nodt")
   {
-    std::printf("  %-8s %s\n", who, r.message);
-    return;
+    options.optimizer = name == "refine" ? isotet::Optimizer::None
+                        : name == "lloyd" ? isotet::Optimizer::Lloyd
+                                          : isotet::Optimizer::NaturalODT;
+    options.perturbSlivers = false;
   }
-  std::printf("  %-8s %9ld %9ld %9.2f %9ld %9.2f %9.2f %9.0f  %s\n", who, r.vertices, r.tets, r.minDihedral,
-              r.under10, r.maxEdgeOverL, r.seconds, r.peakKb / 1024.0, r.message);
+  if (name == "refine" || name == "lloyd" || name == "nodt" || name == "full")
+    return runIsoTet(s, options);
+  if (name == "cgal-odt")
+    return runCgal(s, false, CgalStages::Odt);
+  if (name == "cgal-full")
+    return runCgal(s, false, CgalStages::OdtPerturbExude);
+  return runCgal(s, name == "cgal-r", CgalStages::Refine);
+}
+
+std::string modelName(const std::string& path)
+{
+  std::string name = path.substr(path.find_last_of('/') + 1);
+  return name.substr(0, name.find_last_of('.'));
+}
+
+void usage(std::FILE* to)
+{
+  std::fprintf(to,
+               "usage: isotet-bench [--size F] [--approx F] [--ratio S] [--seed N] [--cgal-time-limit T]\n"
+               "                    [--rows LIST] [model.off ...]\n"
+               "F: fractions of the bounding-box diagonal (defaults 0.05, 0.002); S: radius-edge bound (2);\n"
+               "N: MeshOptions::seed and CGAL's default random seed (0); T: seconds for each of CGAL's ODT,\n"
+               "perturbation and exudation (0: no limit); LIST: comma-separated rows out of\n"
+               "  ");
+  for (const Row& row : rows)
+    std::fprintf(to, " %s", row.name);
+  std::fprintf(to, "\n(default: all). Models default to fandisk, elephant and part in %s.\n", ISOTET_SHARED_DATA_DIR);
 }
 
 } // namespace
 
 int main(int argc, char** argv)
 {
-  double sizeFraction = 0.05, approxFraction = 0.002, ratio = 2;
-  std::vector<std::string> models;
+  double sizeFraction = 0.05, approxFraction = 0.002, ratio = 2, cgalTimeLimit = 0;
+  unsigned seed = 0;
+  std::vector<std::string> models, selected;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
+    const bool hasValue = i + 1 < argc;
     if (a == "--help" || a == "-h")
     {
-      std::printf("usage: isotet-bench-refinement [--size F] [--approx F] [--ratio S] [model.off ...]\n"
-                  "F: fractions of the bounding-box diagonal (defaults 0.05, 0.002); S: radius-edge bound (2)\n");
+      usage(stdout);
       return 0;
     }
-    if ((a == "--size" || a == "--approx" || a == "--ratio") && i + 1 < argc)
-      (a == "--size" ? sizeFraction : a == "--approx" ? approxFraction : ratio) = std::atof(argv[++i]);
+    if ((a == "--size" || a == "--approx" || a == "--ratio" || a == "--cgal-time-limit") && hasValue)
+      (a == "--size" ? sizeFraction : a == "--approx" ? approxFraction : a == "--ratio" ? ratio : cgalTimeLimit) =
+          std::atof(argv[++i]);
+    else if (a == "--seed" && hasValue)
+      seed = static_cast<unsigned>(std::strtoul(argv[++i], nullptr, 10));
+    else if (a == "--rows" && hasValue)
+    {
+      std::string list = argv[++i];
+      for (size_t begin = 0; begin <= list.size();)
+      {
+        const size_t end = std::min(list.find(',', begin), list.size());
+        const std::string name = list.substr(begin, end - begin);
+        if (std::none_of(std::begin(rows), std::end(rows), [&](const Row& r) { return name == r.name; }))
+        {
+          std::fprintf(stderr, "error: unknown row '%s'\n", name.c_str());
+          usage(stderr);
+          return 1;
+        }
+        selected.push_back(name);
+        begin = end + 1;
+      }
+    }
+    else if (a.rfind("--", 0) == 0)
+    {
+      std::fprintf(stderr, "error: unknown or incomplete option '%s'\n", a.c_str());
+      usage(stderr);
+      return 1;
+    }
     else
       models.push_back(a);
   }
+  if (selected.empty())
+    for (const Row& row : rows)
+      selected.push_back(row.name);
   if (models.empty())
     for (const char* m : {"fandisk.off", "elephant.off", "part.off"})
       models.push_back(std::string(ISOTET_SHARED_DATA_DIR) + "/" + m);
 
-  std::printf("Refinement only. Our criteria: max edge length L = %.3g diag, approximation eps = %.3g diag,\n"
-              "sigma_f = sigma_t = %.3g, sharp edges at 60 degrees. CGAL peer: Polyhedral_mesh_domain_with_features_3,\n"
-              "detect_features(60), edge_size = facet_size = cell_size = L (CGAL bounds radii, not edges),\n"
-              "facet_distance = eps, facet_angle = asin(1/(2 sigma_f)) = %.1f deg, cell_radius_edge_ratio = sigma_t,\n"
-              "no_perturb, no_exude. 'CGAL r': same with radii matched to edge L: facet_size = L/sqrt(3),\n"
-              "cell_size = L*sqrt(6)/4. 'max e/L': longest tet edge over L. Memory: child's peak RSS.\n\n",
-              sizeFraction, approxFraction, ratio, facetAngleFor(ratio));
+  char limit[32] = "none";
+  if (cgalTimeLimit > 0)
+    std::snprintf(limit, sizeof limit, "%g s", cgalTimeLimit);
+  const isotet::MeshOptions defaults;
+  std::printf(
+      "Criteria: max edge length L = %g of the bbox diagonal, approximation eps = %g of it, sigma_f = sigma_t = "
+      "%g,\nsharp edges at 60 degrees; seed %u (IsoTet's MeshOptions::seed, CGAL's default random).\n"
+      "IsoTet rows: MeshOptions defaults (%d optimizer pass per batch, up to %d final passes, locking %g-%g deg,\n"
+      "sliver bound %g deg, up to %d perturbation rounds) except: refinement = Optimizer::None, Lloyd = "
+      "Optimizer::Lloyd,\nNODT = Optimizer::NaturalODT, all three with perturbSlivers = false; full = the "
+      "defaults (NODT + perturbation).\n"
+      "CGAL rows: make_mesh_3 on Polyhedral_mesh_domain_with_features_3, detect_features(60), edge_size = "
+      "facet_size =\ncell_size = L (CGAL bounds radii, not edges), facet_distance = eps, facet_angle = "
+      "asin(1/(2 sigma_f)) = %.1f deg,\ncell_radius_edge_ratio = sigma_t. refinement = no_perturb(), "
+      "no_exude(); ODT = odt(time_limit = %g), no_perturb(),\nno_exude(); ODT + perturb + exude = odt(time_limit "
+      "= %g), perturb(time_limit = %g), exude(time_limit = %g)\n(time limit: %s; other parameters CGAL's "
+      "defaults: ODT up to 1000 iterations, convergence 0.02, freeze_bound 0.01,\nperturb and exude "
+      "sliver_bound 0). 'CGAL r': refinement with radii matched to edge L: facet_size = L/sqrt(3),\ncell_size = "
+      "L*sqrt(6)/4.\n"
+      "Measured alike for every row: vertices of the tets; tets under 5/10/15 degrees (smallest dihedral "
+      "angle);\nmin/max dihedral angle; 'max e/L' longest tet edge over L; Hausdorff: two-sided distance, in %% "
+      "of the diagonal,\nbetween the input triangles and the mesh's boundary triangles (IsoTet: "
+      "TetMesh::boundaryTriangles; CGAL:\nfacets_in_complex), sampled at the triangles' vertices and centroids, "
+      "closest points by CGAL's AABB_tree;\nseconds from the input triangles (feature detection included) to "
+      "the mesh; peak MB: the forked child's peak\nRSS when the mesher returns.\n\n",
+      sizeFraction, approxFraction, ratio, seed, defaults.optimizationIterations,
+      defaults.finalOptimizationIterations, defaults.lockingMin, defaults.lockingMax, defaults.sliverBound,
+      defaults.maxPerturbationRounds, facetAngleFor(ratio), cgalTimeLimit, cgalTimeLimit, cgalTimeLimit,
+      cgalTimeLimit, limit);
+  std::printf("| model | mesher | vertices | tets | < 5° | < 10° | < 15° | min dihedral | max dihedral | max e/L "
+              "| Hausdorff %% | seconds | peak MB |\n"
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::vector<std::string> notes;
   for (const std::string& path : models)
   {
     Setup s;
@@ -238,14 +459,33 @@ int main(int argc, char** argv)
     s.size = sizeFraction * s.diagonal;
     s.approximation = approxFraction * s.diagonal;
     s.ratio = ratio;
-    std::printf("%s: %zu triangles, diagonal %.4g, L = %.4g, eps = %.4g\n", path.c_str(), s.surface.faces.size(),
-                s.diagonal, s.size, s.approximation);
-    std::printf("  %-8s %9s %9s %9s %9s %9s %9s %9s\n", "mesher", "vertices", "tets", "min dih", "<10 deg",
-                "max e/L", "seconds", "peak MB");
-    printRow("IsoTet", inChild([&] { return runIsoTet(s); }));
-    printRow("CGAL", inChild([&] { return runCgal(s, false); }));
-    printRow("CGAL r", inChild([&] { return runCgal(s, true); }));
-    std::printf("\n");
+    s.seed = seed;
+    s.cgalTimeLimit = cgalTimeLimit;
+    const std::string model = modelName(path);
+    std::fprintf(stderr, "%s: %zu triangles, diagonal %.4g, L = %.4g, eps = %.4g\n", path.c_str(),
+                 s.surface.faces.size(), s.diagonal, s.size, s.approximation);
+    bool first = true;
+    for (const Row& row : rows)
+    {
+      if (std::find(selected.begin(), selected.end(), row.name) == selected.end())
+        continue;
+      std::fprintf(stderr, "  %s ...\n", row.label);
+      const Result r = inChild([&] { return runRow(row.name, s); });
+      const char* shown = first ? model.c_str() : "";
+      first = false;
+      if (!r.ok)
+        std::printf("| %s | %s | %s | | | | | | | | | | |\n", shown, row.label, r.message);
+      else
+        std::printf("| %s | %s | %ld | %ld | %ld | %ld | %ld | %.2f | %.2f | %.2f | %.3f | %.2f | %.0f |\n", shown,
+                    row.label, r.vertices, r.tets, r.under5, r.under10, r.under15, r.minDihedral, r.maxDihedral,
+                    r.maxEdgeOverL, 100 * r.hausdorff, r.seconds, r.peakKb / 1024.0);
+      if (r.ok && r.message[0])
+        notes.push_back(model + ", " + row.label + ": " + r.message);
+    }
   }
+  if (!notes.empty())
+    std::printf("\n");
+  for (const std::string& note : notes)
+    std::printf("- %s\n", note.c_str());
   return 0;
 }
