@@ -14,7 +14,7 @@ set_target_properties(IsoTetTestShapes PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_subdirectory(core)
 # The refinement benchmark against CGAL's make_mesh_3 (a program that prints figures, not
 # a test); off by default because the CGAL Mesh_3 translation unit is slow to compile.
-option(ISOTET_BUILD_BENCHMARKS "Build isotet-bench-refinement" OFF)
+option(ISOTET_BUILD_BENCHMARKS "Build isotet-bench (IsoTet against CGAL make_mesh_3)" OFF)
 if(ISOTET_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
