@@ -396,15 +396,18 @@ TetMesh meshInCanonicalFrame(const InputComplex& complex, const Criteria& criter
     {
       if (monitor)
         monitor->progress("perturbation", attempt, 0.8);
+      settings.keepCriteria = attempt + 1 == PerturbationRepeats;
       SliverPerturber perturber(rdt, target, settings);
       const PerturbationReport report = perturber.run(monitor);
       if (attempt == 0)
         stats.slivers = report.found;
       stats.perturbationMoves += report.moves;
       stats.sliversLeft = report.left;
-      // Each kept move met the criteria where it re-triangulated; the disk condition
-      // and the topology test are global, so they are checked here, and what they find
-      // is refined (without optimization) and its slivers perturbed in turn.
+      // Most slivers that resist sit where the surface is at its approximation bound:
+      // the first attempts may break a criterion locally (never the restricted
+      // topology), refinement (without optimization) repairs it, and the new slivers are
+      // perturbed again; the last attempt keeps every criterion. The disk condition and
+      // the topology test are global, so they are checked here too.
       if (findBadElements(rdt, target, membership).empty())
         break;
       goOn = reportStop(loop.refine(target, 0, "refinement", 0.8, 0.9), options, monitor, stats);

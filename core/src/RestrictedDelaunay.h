@@ -53,6 +53,8 @@ public:
   /// cells recomputed (all alive on return).
   bool moveVertex(VertexHandle v, const Point& p, VertexKind kind, int index,
                   std::vector<CellHandle>* touched = nullptr);
+  /// Moving v to p keeps its star's cells (each stays positive and locally Delaunay).
+  bool starStaysDelaunay(VertexHandle v, const Point& p) const;
   /// Moves so far that set the point in place (the star stayed Delaunay, no new cells).
   long inPlaceMoves() const { return InPlaceMoves; }
   /// Marks the cells incident to v for recomputation by the next update() and resets
@@ -90,7 +92,6 @@ public:
 private:
   /// The body of update() for a known list of new or invalidated cells (all alive).
   void recompute(const std::vector<CellHandle>& fresh);
-  bool starStaysDelaunay(VertexHandle v, const Point& p) const;
   void computeCell(CellHandle c);
   void computeFacet(CellHandle c, int i);
   void resolveSubdomains(const std::vector<CellHandle>& fresh);

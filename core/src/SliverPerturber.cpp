@@ -193,10 +193,13 @@ std::vector<CellHandle> SliverPerturber::regionOfMove(VertexHandle v, const Poin
 
 bool SliverPerturber::previewRejects(VertexHandle v, const Vec3& to, const Quality& before) const
 {
-  // When the star keeps its combinatorics the move's outcome can be read off without
-  // moving: the star's mesh tets with v at `to` (restricted flags as they are now).
-  // Only a clear loss is rejected here; anything else is decided by a real move.
+  // When the star keeps its cells the move's outcome can be read off without moving:
+  // the star's mesh tets with v at `to` (restricted flags as they are now). Only a
+  // clear loss is rejected here; a move that changes the triangulation (the way most
+  // slivers go) is decided by a real move.
   const Delaunay& tr = Rdt.triangulation();
+  if (!Rdt.starStaysDelaunay(v, toPoint(to)))
+    return false;
   std::vector<CellHandle> star;
   tr.incident_cells(v, std::back_inserter(star));
   Quality after;
@@ -205,8 +208,6 @@ bool SliverPerturber::previewRejects(VertexHandle v, const Vec3& to, const Quali
     if (tr.is_infinite(c) || !isMeshTet(c))
       continue;
     const auto p = pointsWith(c, v, to);
-    if (dot(cross(p[1] - p[0], p[2] - p[0]), p[3] - p[0]) <= 0)
-      return false; // the star changes: only a real move tells
     const double angle = minDihedralOf(p);
     after.worst = std::min(after.worst, angle);
     if (angle < Settings.sliverBound)
@@ -247,7 +248,7 @@ bool SliverPerturber::tryMove(VertexHandle v, const VertexSupport& support, cons
                       (after.slivers == before.slivers && after.worst > before.worst + WorstAngleGain);
   const bool valid = stateAfter.facetHalves == stateBefore.facetHalves &&
                      stateAfter.oneSided <= stateBefore.oneSided && stateAfter.edges == stateBefore.edges &&
-                     meetsCriteria(touched);
+                     (!Settings.keepCriteria || meetsCriteria(touched));
   if (better && valid)
     return true;
   Rdt.moveVertex(v, from, fromKind, fromIndex);

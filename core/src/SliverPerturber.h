@@ -4,7 +4,7 @@
 // surface vertices stay on their crease or surface. A move is kept only when the
 // region it re-triangulates has fewer slivers (or, as many, a better worst one) and the
 // restricted triangulation there stays valid: same restricted facets and crease edges
-// in number, every criterion of 2.2 still met.
+// in number and, unless the caller refines afterwards, every criterion of 2.2 still met.
 #pragma once
 
 #include "MesherTriangulation.h"
@@ -27,6 +27,9 @@ struct PerturbationSettings
   int maxRounds = 20;
   unsigned seed = 0;
   bool preserveTopology = false;
+  /// Refuse moves that break a criterion of 2.2 where they re-triangulate. Off, the
+  /// caller must refine afterwards (the restricted topology is kept either way).
+  bool keepCriteria = true;
 };
 
 struct PerturbationReport
