@@ -26,6 +26,7 @@ struct VertexInfo
   int index = -1; ///< feature, crease or patch index; -1 for interior and far vertices
   int id = -1;    ///< insertion order: a deterministic key (handles are memory addresses)
   double creaseDistance = -1; ///< distance to the nearest crease; < 0 until first needed
+  double surfaceDistance = -1; ///< distance to the surface; < 0 until first needed
   int restrictedEdges = 0;    ///< incident restricted edges: lets most edge look-ups be skipped
   double sizing = 0;          ///< dynamic K-Lipschitz sizing (paper 2.5); 0 until SizingField::update
   bool locked = false;        ///< not optimized until a neighbour is inserted or moved: its restricted

@@ -24,6 +24,27 @@ double RestrictedDelaunay::creaseDistance(VertexHandle v) const
   return d;
 }
 
+double RestrictedDelaunay::surfaceDistance(VertexHandle v) const
+{
+  double& d = v->info().surfaceDistance;
+  if (d < 0)
+    d = v->info().kind == VertexKind::Interior ? Oracle.closestOnSurface(toVec(v->point())).distance : 0.0;
+  return d;
+}
+
+double RestrictedDelaunay::surfaceFreeRadius(CellHandle c) const
+{
+  // The surface is at least d(v) from each vertex v, and the circumcenter is R from
+  // them all: no surface point is nearer to it than max(d(v)) - R.
+  const Vec3 center = toVec(c->info().circumcenter);
+  const double radius = distance(center, toVec(c->vertex(0)->point()));
+  double free = 0;
+  for (int i = 0; i < 4; ++i)
+    if (c->vertex(i)->info().kind == VertexKind::Interior)
+      free = std::max(free, surfaceDistance(c->vertex(i)) - radius);
+  return free;
+}
+
 void RestrictedDelaunay::computeCell(CellHandle c)
 {
   CellInfo& info = c->info();
@@ -119,7 +140,12 @@ void RestrictedDelaunay::computeFacet(CellHandle c, int i)
     const bool cInfinite = Tr.is_infinite(c), nInfinite = Tr.is_infinite(n);
     if (!cInfinite && !nInfinite)
     {
-      hits = Oracle.segmentIntersections(toVec(c->info().circumcenter), toVec(n->info().circumcenter));
+      // Deep inside (or outside), the surface-free balls around both circumcenters
+      // cover the dual segment, which then meets nothing: most segments of a move's
+      // cells are decided without a query. The margin keeps grazing cases exact.
+      const Vec3 from = toVec(c->info().circumcenter), to = toVec(n->info().circumcenter);
+      if (surfaceFreeRadius(c) + surfaceFreeRadius(n) <= distance(from, to) * (1 + 1e-6) + 1e-12)
+        hits = Oracle.segmentIntersections(from, to);
     }
     else
     {
@@ -345,6 +371,7 @@ bool RestrictedDelaunay::moveVertex(VertexHandle v, const Point& p, VertexKind k
   v->info().kind = kind;
   v->info().index = index;
   v->info().creaseDistance = -1;
+  v->info().surfaceDistance = -1;
   for (CellHandle c : fresh)
     c->info().valid = false;
   recompute(fresh);
@@ -356,6 +383,7 @@ bool RestrictedDelaunay::moveVertex(VertexHandle v, const Point& p, VertexKind k
 void RestrictedDelaunay::invalidateStar(VertexHandle v)
 {
   v->info().creaseDistance = -1;
+  v->info().surfaceDistance = -1;
   std::vector<CellHandle> star;
   Tr.incident_cells(v, std::back_inserter(star));
   for (CellHandle c : star)

@@ -88,11 +88,15 @@ public:
   bool dualCreaseHit(const Edge& e, EdgeRecord& out) const;
   /// Distance from the vertex to the nearest crease, cached in the vertex.
   double creaseDistance(VertexHandle v) const;
+  /// Distance from the vertex to the surface, cached in the vertex.
+  double surfaceDistance(VertexHandle v) const;
 
 private:
   /// The body of update() for a known list of new or invalidated cells (all alive).
   void recompute(const std::vector<CellHandle>& fresh);
   void computeCell(CellHandle c);
+  /// A radius around the cell's circumcenter that no surface point is inside (0 if none known).
+  double surfaceFreeRadius(CellHandle c) const;
   void computeFacet(CellHandle c, int i);
   void resolveSubdomains(const std::vector<CellHandle>& fresh);
   void restrictSeparatingFacets(const std::vector<CellHandle>& fresh);

@@ -207,6 +207,13 @@ std::vector<CreaseHit> SurfaceOracle::polygonCreaseIntersections(const std::vect
   if (polygon.size() < 3 || T->creaseSegments.shapes.empty())
     return hits;
   using Result = SegmentTree::Tree::Intersection_and_primitive_id<Triangle>::Type;
+  // Most faces are nowhere near a crease: one traversal with their bounding box
+  // settles them before the exact triangle queries.
+  CGAL::Bbox_3 box = toCgal(polygon[0]).bbox();
+  for (const Vec3& p : polygon)
+    box += toCgal(p).bbox();
+  if (!T->creaseSegments.tree.do_intersect(box))
+    return hits;
   // A Voronoi face is convex and planar: a fan of triangles covers it exactly.
   for (size_t i = 1; i + 1 < polygon.size(); ++i)
   {
