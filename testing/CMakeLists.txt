@@ -1,8 +1,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# The shared test surfaces live beside the repository (../shared/data).
-get_filename_component(ISOTET_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
+# The shared models (fandisk, elephant, part) ship in testing/data, so a clone needs nothing beside it.
+get_filename_component(ISOTET_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data" ABSOLUTE)
 set(ISOTET_SHARED_DATA_DIR "${ISOTET_SHARED_DATA_DIR}" CACHE PATH "Folder with fandisk.off, elephant.off, part.off")
 
 # Generated shapes (sphere, cube, cylinder, nested spheres) for fast tests.

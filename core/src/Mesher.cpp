@@ -427,7 +427,10 @@ TetMesh meshInCanonicalFrame(const InputComplex& complex, const Criteria& criter
   stats.restrictedFacetsInside = mesh.stats.restrictedFacetsInside;
   mesh.stats = stats;
   if (monitor)
-    monitor->progress("refinement", stats.rounds, 1.0);
+    monitor->progress(stats.secondsPerturbation > 0 ? "perturbation"
+                      : stats.optimizationPasses > 0 ? "optimization"
+                                                     : "refinement",
+                      stats.rounds, 1.0);
   return mesh;
 }
 

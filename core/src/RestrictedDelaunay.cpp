@@ -114,7 +114,10 @@ void RestrictedDelaunay::restrictSeparatingFacets(const std::vector<CellHandle>&
       // sub-domains decided by separate ray casts around a grazing dual edge): the facet
       // still separates them.
       const auto v = facetVertices(c, i);
-      const Vec3 center = toVec(CGAL::circumcenter(v[0]->point(), v[1]->point(), v[2]->point()));
+      Vec3 center = toVec(CGAL::circumcenter(v[0]->point(), v[1]->point(), v[2]->point()));
+      // Three (nearly) collinear vertices, as moves on thin plates make: no circumcenter.
+      if (!std::isfinite(center[0] + center[1] + center[2]))
+        center = (1.0 / 3.0) * (toVec(v[0]->point()) + toVec(v[1]->point()) + toVec(v[2]->point()));
       const ClosestPoint cp = Oracle.closestOnSurface(center);
       r.restricted = true;
       r.surfacePoint = toPoint(cp.point);

@@ -73,6 +73,8 @@ bool isMember(const std::vector<CellHandle>& sorted, CellHandle c)
   return std::binary_search(sorted.begin(), sorted.end(), c);
 }
 
+/// Neighbours of a sliver tried, nearest its circumcenter first, when its own vertices fail.
+constexpr int NeighbourAttempts = 6;
 /// Random moves tried per vertex once both gradients failed.
 constexpr int RandomAttempts = 30;
 /// Degrees by which a move must raise the worst angle of its region when the number of
@@ -219,6 +221,9 @@ bool SliverPerturber::previewRejects(VertexHandle v, const Vec3& to, const Quali
 
 bool SliverPerturber::tryMove(VertexHandle v, const VertexSupport& support, const Vec3& wanted)
 {
+  // A flat sliver's gradients can be infinite: such a direction is no move.
+  if (!std::isfinite(wanted[0] + wanted[1] + wanted[2]))
+    return false;
   const ProjectedPoint to = Projection.project(support, wanted);
   const Point from = v->point();
   if (to.point == from)
@@ -297,6 +302,41 @@ bool SliverPerturber::perturbVertex(VertexHandle v, CellHandle sliver)
   return false;
 }
 
+bool SliverPerturber::perturbNeighbourInto(CellHandle sliver, std::set<int>& tried)
+{
+  const Delaunay& tr = Rdt.triangulation();
+  const Vec3 center = toVec(sliver->info().circumcenter);
+  const double radius = distance(center, toVec(sliver->vertex(0)->point()));
+  std::vector<VertexHandle> candidates;
+  for (int i = 0; i < 4; ++i)
+    tr.finite_adjacent_vertices(sliver->vertex(i), std::back_inserter(candidates));
+  auto nearer = [&](VertexHandle a, VertexHandle b) {
+    const double da = distance(toVec(a->point()), center), db = distance(toVec(b->point()), center);
+    return da != db ? da < db : a->info().id < b->info().id;
+  };
+  std::sort(candidates.begin(), candidates.end(), nearer);
+  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+  int tries = 0;
+  for (VertexHandle u : candidates)
+  {
+    if (sliver->has_vertex(u) || tries >= NeighbourAttempts || !tried.insert(u->info().id).second)
+      continue;
+    const VertexSupport support = Projection.supportOf(u);
+    if (support.kind == VertexKind::Feature || support.kind == VertexKind::Far)
+      continue;
+    ++tries;
+    const Vec3 x = toVec(u->point());
+    const double gap = distance(x, center) - radius; // how far u is outside the sphere
+    const Vec3 inward = unit(Projection.tangential(support, x, center - x));
+    if (norm(inward) == 0)
+      continue;
+    for (double depth : {0.05, 0.15, 0.3})
+      if (tryMove(u, support, x + (gap + depth * radius) * inward))
+        return true;
+  }
+  return false;
+}
+
 PerturbationReport SliverPerturber::run(ProgressMonitor* monitor)
 {
   Delaunay& tr = Rdt.triangulation();
@@ -333,6 +373,7 @@ PerturbationReport SliverPerturber::run(ProgressMonitor* monitor)
       // Vertices in creation order: reproducible, and the same vertex order each time.
       std::array<VertexHandle, 4> order = s;
       std::sort(order.begin(), order.end(), [](VertexHandle a, VertexHandle b) { return a->info().id < b->info().id; });
+      bool removed = false;
       for (VertexHandle v : order)
       {
         if (!tried.insert(v->info().id).second)
@@ -342,9 +383,16 @@ PerturbationReport SliverPerturber::run(ProgressMonitor* monitor)
         if (perturbVertex(v, c))
         {
           ++kept;
+          removed = true;
           break;
         }
       }
+      // A sliver whose own vertices cannot move it (feature and crease vertices, a
+      // surface at its bounds) can still be destroyed from outside: a neighbour moved
+      // into its circumsphere ends it as a Delaunay tet.
+      if (!removed && tr.is_cell(s[0], s[1], s[2], s[3], c, i0, i1, i2, i3) && isMeshTet(c) &&
+          minDihedral(c) < Settings.sliverBound && perturbNeighbourInto(c, tried))
+        ++kept;
     }
     report.moves += kept;
     slivers = findSlivers(tr, Settings.sliverBound);

@@ -1,7 +1,8 @@
 // Sliver removal by explicit perturbation (paper 2.6, after Li 2000 and Tournois 2009):
 // each vertex of a sliver, worst sliver first, tries a move along the gradient of the
 // sliver's squared circumradius, then of its volume, then random moves; crease and
-// surface vertices stay on their crease or surface. A move is kept only when the
+// surface vertices stay on their crease or surface; a sliver that resists all four is
+// attacked from outside, by moving a neighbour into its circumsphere. A move is kept only when the
 // region it re-triangulates has fewer slivers (or, as many, a better worst one) and the
 // restricted triangulation there stays valid: same restricted facets and crease edges
 // in number and, unless the caller refines afterwards, every criterion of 2.2 still met.
@@ -13,6 +14,7 @@
 #include "VertexProjection.h"
 
 #include <random>
+#include <set>
 #include <vector>
 
 namespace isotet {
@@ -71,6 +73,7 @@ private:
   };
 
   bool perturbVertex(VertexHandle v, CellHandle sliver);
+  bool perturbNeighbourInto(CellHandle sliver, std::set<int>& tried);
   bool tryMove(VertexHandle v, const VertexSupport& support, const Vec3& to);
   bool previewRejects(VertexHandle v, const Vec3& to, const Quality& before) const;
   Quality quality(const std::vector<CellHandle>& cells) const;

@@ -15,7 +15,7 @@ if(NOT TARGET IsoTet::Core)
   endif()
   include(GNUInstallDirs)
   add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../../core ${CMAKE_CURRENT_BINARY_DIR}/core)
-  get_filename_component(ISOTET_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/data" ABSOLUTE)
+  get_filename_component(ISOTET_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../data" ABSOLUTE)
 endif()
 
 find_package(CGAL REQUIRED)

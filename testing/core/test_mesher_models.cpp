@@ -1,4 +1,6 @@
-// Refinement alone on a shared CAD model (part.off: sharp creases, corners).
+// The full pipeline (NODT interleaved with refinement, then perturbation) on the shared
+// models, checked against the input: validity, criteria, vertices on their support,
+// slivers, Hausdorff distance, enclosed volume.
 #include "MesherTestChecks.h"
 #include "TestShapes.h"
 #include "isotet/InputComplex.h"
@@ -13,46 +15,103 @@
 using namespace isotet;
 using namespace isotet::testing;
 
-TEST(MesherModels, PartMeetsAllCriteria)
+namespace {
+
+SurfaceInput sharedModel(const char* name)
 {
-  SurfaceInput input = readSurfaceFile(std::string(ISOTET_SHARED_DATA_DIR) + "/part.off");
+  SurfaceInput input = readSurfaceFile(std::string(ISOTET_SHARED_DATA_DIR) + "/" + name + ".off");
   input.sharpEdges = detectSharpEdges(input.points, input.faces, 60);
-  const InputComplex complex = InputComplex::build(input);
-  ASSERT_GT(complex.creases().size(), 0u);
-  const double diagonal = complex.bounds().diagonal();
+  return input;
+}
+
+/// The evaluation's criteria: size 5% and approximation 0.2% of the diagonal, ratios 2.
+struct ModelRun
+{
+  SurfaceInput input;
+  InputComplex complex;
   Criteria criteria;
-  criteria.maxEdgeLength = 0.04 * diagonal;
-  criteria.approximationError = 0.001 * diagonal;
-  criteria.manifoldBoundary = true;
-  const TetMesh m = generateMesh(complex, criteria, MeshOptions{});
-  std::printf("part: %zu points, %zu tets, %d rounds, %.2f s\n", m.points.size(), m.tets.size(), m.stats.rounds,
-              m.stats.secondsInitialization + m.stats.secondsRefinement);
+  TetMesh mesh;
+  explicit ModelRun(const char* name, double size = 0.05, double approximation = 0.002, bool manifold = false)
+    : input(sharedModel(name))
+    , complex(InputComplex::build(input))
+  {
+    const double diagonal = complex.bounds().diagonal();
+    criteria.maxEdgeLength = size * diagonal;
+    criteria.approximationError = approximation * diagonal;
+    criteria.manifoldBoundary = manifold;
+    mesh = generateMesh(complex, criteria, MeshOptions{});
+  }
+};
 
+/// Everything a simulation engineer relies on, measured on the output against the input.
+void expectGoodMesh(const char* name, const ModelRun& r, double worstAllowed, double volumeTolerance = 0.01)
+{
+  const TetMesh& m = r.mesh;
+  const double diagonal = r.complex.bounds().diagonal();
+  const SurfaceOracle oracle(r.complex);
+  const double hausdorff = hausdorffDistance(m, r.complex, oracle);
+  const double volume = shapes::enclosedVolume(r.input), meshed = meshVolume(m);
+  std::printf("%s: %zu vertices, %zu tets, worst dihedral %.2f, %d under %.0f (reported %d), Hausdorff %.2f eps, "
+              "volume %+.3f%%, %d dropped\n",
+              name, m.points.size(), m.tets.size(), worstMinDihedral(m), countTetsUnder(m, MeshOptions{}.sliverBound),
+              MeshOptions{}.sliverBound, m.stats.sliversLeft, hausdorff / r.criteria.approximationError,
+              100 * (meshed - volume) / volume, m.stats.droppedTets);
+  expectValidMesh(m);
   EXPECT_EQ(m.stats.remainingBadElements, 0);
-  EXPECT_EQ(countNonPositiveTets(m), 0);
-  const FacetReport f = checkFacets(m);
-  EXPECT_EQ(f.overShared + f.duplicatedTets + f.boundaryNotOnce + f.onceNotBoundary + f.boundaryInward, 0);
-  EXPECT_EQ(countNonManifoldBoundaryVertices(m), 0);
-  EXPECT_LE(worstEdgeOverSizing(m, [&](const Vec3&) { return criteria.maxEdgeLength; }), 1 + 1e-9);
-  double worstFacet = 0, worstTet = 0;
-  for (const auto& t : m.boundaryTriangles)
-    worstFacet = std::max(worstFacet, triangleRadiusEdge(m.points[t[0]], m.points[t[1]], m.points[t[2]]));
-  for (const auto& t : m.tets)
-    worstTet = std::max(worstTet, radiusEdgeRatio(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]));
-  EXPECT_LE(worstFacet, criteria.facetShapeBound * (1 + 1e-9));
-  EXPECT_LE(worstTet, criteria.tetShapeBound * (1 + 1e-9));
+  expectCriteriaMet(m, r.criteria, r.criteria.maxEdgeLength);
+  EXPECT_EQ(countVerticesOffTheirSupport(m, r.complex, oracle, 1e-9 * diagonal), 0);
+  EXPECT_EQ(m.stats.droppedTets, 0);
+  EXPECT_EQ(m.stats.boundaryFacetsNotRestricted, 0);
+  // What the summary reports is what the mesh has.
+  EXPECT_EQ(m.stats.sliversLeft, countTetsUnder(m, MeshOptions{}.sliverBound));
+  EXPECT_GE(worstMinDihedral(m), worstAllowed);
+  EXPECT_LE(hausdorff, 3 * r.criteria.approximationError);
+  EXPECT_NEAR(meshed, volume, volumeTolerance * volume);
+}
 
-  const double volume = shapes::enclosedVolume(input);
-  const double meshed = meshVolume(m);
-  const SurfaceOracle oracle(complex);
-  const double hausdorff = hausdorffDistance(m, complex, oracle);
-  std::printf("part: volume %.6g vs %.6g (%.3f%%), Hausdorff %.3g = %.2f eps\n", meshed, volume,
-              100 * (meshed - volume) / volume, hausdorff, hausdorff / criteria.approximationError);
-  EXPECT_NEAR(meshed, volume, 0.01 * volume);
-  EXPECT_LE(hausdorff, 3 * criteria.approximationError);
-  // Every feature vertex of the input is a mesh vertex.
+} // namespace
+
+TEST(MesherModels, FandiskEndsWithNoTetUnderTheSliverBound)
+{
+  const ModelRun r("fandisk");
+  expectGoodMesh("fandisk", r, MeshOptions{}.sliverBound);
+  // Every corner and dart of the input is a mesh vertex.
   int features = 0;
-  for (int d : m.pointDimension)
+  for (int d : r.mesh.pointDimension)
     features += d == 0;
-  EXPECT_EQ(features, static_cast<int>(complex.featureVertices().size()));
+  EXPECT_EQ(features, static_cast<int>(r.complex.featureVertices().size()));
+  EXPECT_GT(features, 0);
+}
+
+TEST(MesherModels, PartEndsWithNoTetUnderTheSliverBound)
+{
+  const ModelRun r("part");
+  expectGoodMesh("part", r, MeshOptions{}.sliverBound);
+}
+
+TEST(MesherModels, ElephantReportsTheSliversItKeeps)
+{
+  // Known shortfall: on the elephant (150 feature vertices on its thin trunk, tusks and
+  // eyes; a surface at its approximation bound) perturbation leaves a few tets under the
+  // 20-degree bound (8, the worst 14.9 degrees, when measured). The angle asserted here is
+  // that measured level, as a guard, not the goal; the summary must report them.
+  // Its thin, curved legs and trunk lose volume to any inscribed surface at eps = 0.2%:
+  // refinement alone measured -1.33%, this pipeline -1.67%.
+  const ModelRun r("elephant");
+  expectGoodMesh("elephant", r, 14.5, 0.025);
+}
+
+TEST(MesherModels, PartWithFinerCriteriaAndAManifoldBoundary)
+{
+  // part.off has three closed creases and no corner at 60 degrees: no feature vertex.
+  const ModelRun r("part", 0.04, 0.001, true);
+  ASSERT_GT(r.complex.creases().size(), 0u);
+  EXPECT_TRUE(r.complex.featureVertices().empty());
+  expectGoodMesh("part (4%, manifold)", r, MeshOptions{}.sliverBound);
+  EXPECT_EQ(countNonManifoldBoundaryVertices(r.mesh), 0);
+  EXPECT_EQ(r.mesh.stats.restrictedFacetsInside, 0);
+  int creaseVertices = 0;
+  for (int d : r.mesh.pointDimension)
+    creaseVertices += d == 1;
+  EXPECT_GT(creaseVertices, 0);
 }
