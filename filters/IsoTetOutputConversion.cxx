@@ -129,6 +129,8 @@ void AddRunStatistics(const isotet::MeshStatistics& stats, vtkFieldData* fields)
   AddFieldValue(fields, "SliversLeft", stats.sliversLeft);
   AddFieldValue(fields, "PerturbationMoves", stats.perturbationMoves);
   AddFieldValue(fields, "DroppedTets", stats.droppedTets);
+  AddFieldValue(fields, "BoundaryFacetsNotRestricted", stats.boundaryFacetsNotRestricted);
+  AddFieldValue(fields, "RestrictedFacetsInside", stats.restrictedFacetsInside);
 }
 
 /// Fixed-size cells as one connectivity array, without per-cell insertion.
