@@ -65,6 +65,17 @@ void expectGoodMesh(const char* name, const ModelRun& r, double worstAllowed, do
   // What the summary reports is what the mesh has.
   EXPECT_EQ(m.stats.sliversLeft, countTetsUnder(m, MeshOptions{}.sliverBound));
   EXPECT_GE(worstMinDihedral(m), worstAllowed);
+  // Every boundary triangle against the input: its vertices are on it (above), and its
+  // centroid, where a chord is farthest from a curved surface, near it. eps bounds the
+  // distance from a restricted facet's circumcenter to the surface along its dual edge
+  // (paper 2.2), not the centroid's distance: refinement alone measured 1.02 (fandisk),
+  // 1.37 (part) and 1.44 (elephant) eps there, this pipeline 1.32 and 0.96 on the first two.
+  double worstCentroid = 0;
+  for (const auto& t : m.boundaryTriangles)
+    worstCentroid = std::max(worstCentroid,
+                             oracle.closestOnSurface((1.0 / 3.0) * (m.points[t[0]] + m.points[t[1]] + m.points[t[2]])).distance);
+  std::printf("%s: worst boundary centroid %.2f eps from the input\n", name, worstCentroid / r.criteria.approximationError);
+  EXPECT_LE(worstCentroid, 1.5 * r.criteria.approximationError);
   EXPECT_LE(hausdorff, 3 * r.criteria.approximationError);
   EXPECT_NEAR(meshed, volume, volumeTolerance * volume);
 }
