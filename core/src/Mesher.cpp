@@ -356,8 +356,10 @@ TetMesh meshInCanonicalFrame(const InputComplex& complex, const Criteria& criter
   const int passes = options.optimizationIterations;
   auto optimizerSeconds = [&] { return stats.secondsOptimization; };
 
-  // Paper 2.3: a first refinement with every criterion relaxed by a factor two.
-  bool goOn = reportStop(loop.refine(target.relaxed(2.0), passes, "initialization", 0.0, 0.15), options, monitor, stats);
+  // Paper 2.3: a first refinement with every criterion relaxed by a factor two. It is
+  // part of the initialization, so Algorithm 1's optimization starts after it: measured,
+  // optimizing here too cost a third more time for 1-5% fewer vertices.
+  bool goOn = reportStop(loop.refine(target.relaxed(2.0), 0, "initialization", 0.0, 0.15), options, monitor, stats);
   stats.relaxedRounds = stats.rounds;
   stats.secondsInitialization = secondsSince(start) - optimizerSeconds();
 
