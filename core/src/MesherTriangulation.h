@@ -109,6 +109,16 @@ using Edge = Delaunay::Edge;
 inline Point toPoint(const Vec3& v) { return Point(v[0], v[1], v[2]); }
 inline Vec3 toVec(const Point& p) { return {p.x(), p.y(), p.z()}; }
 
+/// The four points of cell c, with vertex `moved` (if one of them) placed at `at`:
+/// how the optimizer and the perturbation evaluate a move before making it.
+inline std::array<Vec3, 4> cellPointsWith(CellHandle c, VertexHandle moved = VertexHandle(), const Vec3& at = {})
+{
+  std::array<Vec3, 4> p;
+  for (int i = 0; i < 4; ++i)
+    p[i] = c->vertex(i) == moved ? at : toVec(c->vertex(i)->point());
+  return p;
+}
+
 /// The three vertices of facet (c, i), in CGAL's order.
 inline std::array<VertexHandle, 3> facetVertices(CellHandle c, int i)
 {

@@ -17,14 +17,6 @@ double signedVolume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
   return dot(cross(b - a, c - a), d - a) / 6.0;
 }
 
-std::array<Vec3, 4> cellPoints(CellHandle c, VertexHandle moved, const Vec3& at)
-{
-  std::array<Vec3, 4> p;
-  for (int i = 0; i < 4; ++i)
-    p[i] = c->vertex(i) == moved ? at : toVec(c->vertex(i)->point());
-  return p;
-}
-
 /// Density of the sizing's metric: a volume measured in it is |T| / h^3 (paper 2.5).
 double density(double h) { return h > 0 ? 1.0 / (h * h * h) : 1.0; }
 
@@ -75,7 +67,7 @@ std::optional<Vec3> naturalOdtTarget(VertexHandle v, const VertexRing& ring, dou
   Vec3 sum{0, 0, 0};
   for (CellHandle c : ring.tets)
   {
-    const auto p = cellPoints(c, v, x);
+    const auto p = cellPointsWith(c, v, x);
     const double h = SizingField::inTet(c);
     const double w = std::abs(signedVolume(p[0], p[1], p[2], p[3])) * density(h);
     const Vec3 center = toVec(c->info().circumcenter);
@@ -142,7 +134,7 @@ double localOdtEnergy(VertexHandle v, const Vec3& x, const std::vector<CellHandl
   double energy = 0;
   for (CellHandle c : tets)
   {
-    const auto p = cellPoints(c, v, x);
+    const auto p = cellPointsWith(c, v, x);
     const double volume = signedVolume(p[0], p[1], p[2], p[3]);
     if (!(volume > 0))
       return std::numeric_limits<double>::infinity();

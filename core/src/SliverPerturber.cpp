@@ -12,14 +12,6 @@ namespace isotet::detail {
 
 namespace {
 
-std::array<Vec3, 4> pointsWith(CellHandle c, VertexHandle moved, const Vec3& at)
-{
-  std::array<Vec3, 4> p;
-  for (int i = 0; i < 4; ++i)
-    p[i] = c->vertex(i) == moved ? at : toVec(c->vertex(i)->point());
-  return p;
-}
-
 double minDihedralOf(const std::array<Vec3, 4>& p)
 {
   return dihedralAngleRange(p[0], p[1], p[2], p[3])[0];
@@ -85,7 +77,7 @@ constexpr double WorstAngleGain = 1.0;
 
 double minDihedral(CellHandle c)
 {
-  return minDihedralOf(pointsWith(c, VertexHandle(), Vec3{}));
+  return minDihedralOf(cellPointsWith(c));
 }
 
 std::vector<CellHandle> findSlivers(const Delaunay& tr, double bound)
@@ -209,7 +201,7 @@ bool SliverPerturber::previewRejects(VertexHandle v, const Vec3& to, const Quali
   {
     if (tr.is_infinite(c) || !isMeshTet(c))
       continue;
-    const auto p = pointsWith(c, v, to);
+    const auto p = cellPointsWith(c, v, to);
     const double angle = minDihedralOf(p);
     after.worst = std::min(after.worst, angle);
     if (angle < Settings.sliverBound)
@@ -266,7 +258,7 @@ bool SliverPerturber::perturbVertex(VertexHandle v, CellHandle sliver)
   if (support.kind == VertexKind::Feature || support.kind == VertexKind::Far)
     return false;
   const int k = sliver->index(v);
-  const auto p = pointsWith(sliver, VertexHandle(), Vec3{});
+  const auto p = cellPointsWith(sliver);
   double shortest = std::numeric_limits<double>::infinity();
   for (int i = 0; i < 4; ++i)
     for (int j = i + 1; j < 4; ++j)
