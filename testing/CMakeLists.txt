@@ -1,9 +1,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# The shared models (fandisk, elephant, part) ship in testing/data, so a clone needs nothing beside it.
-get_filename_component(ISOTET_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data" ABSOLUTE)
-set(ISOTET_SHARED_DATA_DIR "${ISOTET_SHARED_DATA_DIR}" CACHE PATH "Folder with fandisk.off, elephant.off, part.off")
+# Every surface a test reads ships in testing/data (provenance in its README.md): a clone
+# needs nothing beside it, and repo.self_contained keeps it so.
+get_filename_component(ISOTET_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data" ABSOLUTE)
+set(ISOTET_DATA_DIR "${ISOTET_DATA_DIR}" CACHE PATH "Folder with fandisk.off, elephant.off, part.off")
 
 # Generated shapes (sphere, cube, cylinder, nested spheres) for fast tests.
 add_library(IsoTetTestShapes STATIC shapes/TestShapes.cpp)
@@ -27,3 +28,8 @@ if(NOT ISOTET_CORE_ONLY)
   add_subdirectory(python)
   add_subdirectory(install)
 endif()
+
+# A clone stands on its own: nothing may read the developers' folder beside the project.
+add_test(NAME repo.self_contained
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/repo/CheckSelfContained.cmake)
+set_tests_properties(repo.self_contained PROPERTIES LABELS repo)

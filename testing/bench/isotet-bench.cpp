@@ -346,7 +346,7 @@ void usage(std::FILE* to)
                "  ");
   for (const Row& row : rows)
     std::fprintf(to, " %s", row.name);
-  std::fprintf(to, "\n(default: all). Models default to fandisk, elephant and part in %s.\n", ISOTET_SHARED_DATA_DIR);
+  std::fprintf(to, "\n(default: all). Models default to fandisk, elephant and part in %s.\n", ISOTET_DATA_DIR);
 }
 
 } // namespace
@@ -401,7 +401,7 @@ int main(int argc, char** argv)
       selected.push_back(row.name);
   if (models.empty())
     for (const char* m : {"fandisk.off", "elephant.off", "part.off"})
-      models.push_back(std::string(ISOTET_SHARED_DATA_DIR) + "/" + m);
+      models.push_back(std::string(ISOTET_DATA_DIR) + "/" + m);
 
   char limit[32] = "none";
   if (cgalTimeLimit > 0)

@@ -7,7 +7,7 @@ foreach(test_source IN LISTS ISOTET_CORE_TESTS)
   add_executable(${test_name} ${test_source})
   target_link_libraries(${test_name} PRIVATE IsoTetTestShapes IsoTet::Core CGAL::CGAL GTest::gtest_main)
   target_compile_definitions(${test_name} PRIVATE
-    ISOTET_SHARED_DATA_DIR="${ISOTET_SHARED_DATA_DIR}"
+    ISOTET_DATA_DIR="${ISOTET_DATA_DIR}"
     ISOTET_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
   gtest_discover_tests(${test_name} TEST_PREFIX "core." DISCOVERY_TIMEOUT 120
     PROPERTIES LABELS core)

@@ -315,7 +315,7 @@ TEST(SurfaceFile, MissingTruncatedAndGarbageFilesAreRefused)
 
 TEST(SurfaceFile, FandiskAnalysedAtSixtyDegrees)
 {
-  SurfaceInput s = readSurfaceFile(std::string(ISOTET_SHARED_DATA_DIR) + "/fandisk.off");
+  SurfaceInput s = readSurfaceFile(std::string(ISOTET_DATA_DIR) + "/fandisk.off");
   s.sharpEdges = detectSharpEdges(s.points, s.faces, 60);
   const InputComplex c = InputComplex::build(s);
   std::cout << "fandisk.off at 60 degrees: " << s.points.size() << " points, " << c.triangles().size()

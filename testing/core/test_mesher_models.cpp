@@ -19,7 +19,7 @@ namespace {
 
 SurfaceInput sharedModel(const char* name)
 {
-  SurfaceInput input = readSurfaceFile(std::string(ISOTET_SHARED_DATA_DIR) + "/" + name + ".off");
+  SurfaceInput input = readSurfaceFile(std::string(ISOTET_DATA_DIR) + "/" + name + ".off");
   input.sharpEdges = detectSharpEdges(input.points, input.faces, 60);
   return input;
 }

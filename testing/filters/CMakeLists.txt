@@ -30,11 +30,7 @@ function(isotet_cli_test name)
 endfunction()
 
 set(cli_out "${CMAKE_CURRENT_BINARY_DIR}/cli")
-# part.off: from the shared data folder, else the repository's copy (fresh CI clones).
-set(part_off "${part_off}")
-if(NOT EXISTS "${part_off}")
-  set(part_off "${CMAKE_CURRENT_SOURCE_DIR}/../data/part.off")
-endif()
+set(part_off "${ISOTET_DATA_DIR}/part.off")
 file(MAKE_DIRECTORY "${cli_out}")
 
 isotet_cli_test(analyze_part
@@ -125,7 +121,7 @@ isotet_cli_test(mesh_part_defaults
 
 add_test(NAME cli.sizing_field COMMAND ${CMAKE_COMMAND}
   "-DMESH=$<TARGET_FILE:isotet-mesh>"
-  "-DINPUT=${ISOTET_SHARED_DATA_DIR}/part.off"
+  "-DINPUT=${ISOTET_DATA_DIR}/part.off"
   "-DFIELD=${CMAKE_CURRENT_SOURCE_DIR}/../data/sizing/uniform-0.05.vtk"
   "-DOUT=${cli_out}"
   -P "${CMAKE_CURRENT_SOURCE_DIR}/CompareSizing.cmake")

@@ -1,5 +1,5 @@
 """Client half of TestIsoTetClientServer.py: connects to the pvserver listening on
-localhost:PORT, loads the IsoTet plugin on the server only, meshes a sphere there and
+127.0.0.1:PORT, loads the IsoTet plugin on the server only, meshes a sphere there and
 fetches the tetrahedra.
 
 usage: pvpython IsoTetClientServerClient.py PORT PATH/TO/IsoTet.so
@@ -17,8 +17,8 @@ def check(condition, message):
 
 
 port, plugin_path = int(sys.argv[1]), sys.argv[2]
-check(Connect("localhost", port, timeout=30) is not None,
-      "could not connect to pvserver on localhost:%d" % port)
+check(Connect("127.0.0.1", port, timeout=30) is not None,
+      "could not connect to pvserver on 127.0.0.1:%d" % port)
 check(servermanager.ActiveConnection.IsRemote(), "the connection is not client-server")
 
 # remote=True: the filter is loaded and runs on the server; its proxy definitions reach
@@ -43,4 +43,4 @@ check(tets.GetCellData().GetArray("MinDihedralAngle") is not None,
 # The server's data information must agree with what was fetched.
 informed = mesher.GetDataInformation(0).GetNumberOfCells()
 check(informed == count, "data information (%d cells) and fetched mesh (%d) differ" % (informed, count))
-print("IsoTet client-server: %d tets meshed on pvserver at localhost:%d" % (count, port))
+print("IsoTet client-server: %d tets meshed on pvserver at 127.0.0.1:%d" % (count, port))

@@ -47,7 +47,7 @@ with tempfile.TemporaryFile("w+") as server_log:
     # No X display in CI; the server never renders here (the client fetches data).
     # PV_PLUGIN_PATH is cleared so that only the client's LoadPlugin brings IsoTet in.
     server = subprocess.Popen(
-        [pvserver, "--server-port=%d" % port, "--hostname=localhost",
+        [pvserver, "--server-port=%d" % port, "--hostname=127.0.0.1",
          "--disable-xdisplay-test", "--force-offscreen-rendering"],
         stdout=server_log, stderr=subprocess.STDOUT,
         env=dict(os.environ, PV_PLUGIN_PATH=""))
