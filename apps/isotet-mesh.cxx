@@ -50,7 +50,8 @@ const char* const Usage =
   "         [--opt-iterations N] [--final-opt-iterations N] [--locking MIN MAX]\n"
   "         [--sizing-gradation K] [--perturb|--no-perturb] [--sliver-bound DEG]\n"
   "         [--max-perturbation-rounds N] [--topology] [--manifold] [--seed N]\n"
-  "         [--max-vertices N] [--analyze-only] [--features OUT.vtp] [--quiet]\n"
+  "         [--max-vertices N] [--analyze-only] [--estimate-only] [--features OUT.vtp]\n"
+  "         [--quiet]\n"
   "         [--sizing-field FIELD --sizing-array NAME [--approx-array NAME]]\n"
   "         [--no-timings]\n"
   "Refinement is interleaved with --optimizer (Natural ODT by default), --opt-iterations\n"
@@ -58,6 +59,10 @@ const char* const Usage =
   "tets all have dihedral angles in --locking MIN MAX degrees stay put. Then up to\n"
   "--max-perturbation-rounds passes of sliver perturbation remove tets with a dihedral\n"
   "angle under --sliver-bound degrees (--no-perturb: none).\n"
+  "Before meshing it prints the analysis and an estimate of the run (vertices, tets,\n"
+  "seconds, megabytes); --estimate-only stops there. Progress goes to stderr unless\n"
+  "--quiet. Lengths are absolute, in the input's units (defaults: 5% and 0.2% of the\n"
+  "bounding-box diagonal).\n"
   "--no-timings leaves the Seconds* arrays out of OUTPUT, which is then bit-identical\n"
   "for the same input, options and seed.\n"
   "INPUT: .off .stl .obj .ply .vtp .vtk (polygonal surface; lines tag sharp edges)\n"
@@ -121,6 +126,7 @@ struct Arguments
   int seed = 0;
   int maxVertices = 1000000;
   bool analyzeOnly = false;
+  bool estimateOnly = false;
   bool quiet = false;
   bool help = false;
 };
@@ -264,6 +270,8 @@ Arguments ParseArguments(int argc, char* argv[])
       args.maxVertices = ParseInteger(word, value());
     else if (word == "--analyze-only")
       args.analyzeOnly = true;
+    else if (word == "--estimate-only")
+      args.estimateOnly = true;
     else if (word == "--features")
       args.features = value();
     else if (word == "--quiet")
@@ -285,8 +293,8 @@ Arguments ParseArguments(int argc, char* argv[])
     return args;
   if (args.input.empty())
     throw std::runtime_error("no input file");
-  if (args.output.empty() && !args.analyzeOnly)
-    throw std::runtime_error("no output file (-o OUTPUT.vtu), and not --analyze-only");
+  if (args.output.empty() && !args.analyzeOnly && !args.estimateOnly)
+    throw std::runtime_error("no output file (-o OUTPUT.vtu), and not --analyze-only or --estimate-only");
   if (args.sizingField.empty() != (args.sizingArray.empty() && args.approxArray.empty()))
     throw std::runtime_error("--sizing-field needs --sizing-array or --approx-array, and back");
   return args;
@@ -302,7 +310,10 @@ public:
     object->AddObserver(vtkCommand::WarningEvent, this->Callback);
   }
 
-  MessageCollector()
+  /// live: warnings go to stderr as they come (so a warning about the run's size is seen
+  /// before the run); otherwise they wait for PrintWarnings.
+  explicit MessageCollector(bool live = false)
+    : Live(live)
   {
     this->Callback->SetClientData(this);
     this->Callback->SetCallback([](vtkObject*, unsigned long event, void* self, void* text) {
@@ -314,8 +325,11 @@ public:
         message = message.substr(colon + 3);
       while (!message.empty() && std::isspace(static_cast<unsigned char>(message.back())))
         message.pop_back();
-      (event == vtkCommand::ErrorEvent ? collector->Errors : collector->Warnings)
-        .push_back(message);
+      if (event == vtkCommand::WarningEvent && collector->Live)
+        std::cerr << "warning: " << message << std::endl;
+      else
+        (event == vtkCommand::ErrorEvent ? collector->Errors : collector->Warnings)
+          .push_back(message);
     });
   }
 
@@ -335,6 +349,7 @@ public:
   }
 
 private:
+  bool Live;
   vtkNew<vtkCallbackCommand> Callback;
   std::vector<std::string> Errors;
   std::vector<std::string> Warnings;
@@ -496,6 +511,88 @@ void PrintMeshSummary(vtkUnstructuredGrid* mesh, double seconds, bool perturbati
   std::fflush(stdout);
 }
 
+/// A count to two significant digits: what an estimate deserves.
+std::string Rough(double value)
+{
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2g", value);
+  // %g writes 1.2e+05 for large numbers: print the digits instead.
+  return value >= 100 ? std::to_string(static_cast<long long>(std::stod(text))) : text;
+}
+
+void PrintEstimate(vtkIsoTetMesher* mesher)
+{
+  if (mesher->GetEstimatedVertices() < 0)
+    return;
+  std::cout << "estimate: ~" << Rough(mesher->GetEstimatedVertices()) << " vertices, ~"
+            << Rough(mesher->GetEstimatedTets()) << " tets, ~"
+            << Rough(mesher->GetEstimatedSeconds()) << " s, ~"
+            << Rough(mesher->GetEstimatedMegabytes()) << " MB (2-core reference machine)"
+            << std::endl;
+}
+
+/// Follows the filter's progress events. When meshing starts (the first event after the
+/// analysis) it prints the analysis and the estimate on stdout; then, unless quiet, the
+/// phase and the fraction done on stderr: a line when the phase changes, else at most one
+/// every few seconds.
+class ProgressPrinter
+{
+public:
+  ProgressPrinter(vtkIsoTetMesher* mesher, bool quiet)
+    : Mesher(mesher)
+    , Quiet(quiet)
+  {
+    this->Callback->SetClientData(this);
+    this->Callback->SetCallback([](vtkObject*, unsigned long, void* self, void* fraction) {
+      static_cast<ProgressPrinter*>(self)->OnProgress(*static_cast<double*>(fraction));
+    });
+    mesher->AddObserver(vtkCommand::ProgressEvent, this->Callback);
+  }
+
+  /// Whether the analysis line is out already (else the caller prints it after the run).
+  bool MeshingStarted() const { return this->Started; }
+
+private:
+  static constexpr double SecondsBetweenLines = 5;
+
+  void OnProgress(double fraction)
+  {
+    const std::string text = this->Mesher->GetProgressText() ? this->Mesher->GetProgressText() : "";
+    const std::string prefix = "IsoTet: ";
+    std::string phase = text.rfind(prefix, 0) == 0 ? text.substr(prefix.size()) : text;
+    // The executive's own events carry no text; the analysis comes before meshing.
+    if (phase.empty() || phase.rfind("analysing", 0) == 0)
+      return;
+    if (!this->Started)
+    {
+      this->Started = true;
+      PrintAnalysis(this->Mesher->GetSurfaceFeaturesOutput());
+      PrintEstimate(this->Mesher);
+    }
+    if (this->Quiet)
+      return;
+    const std::string name = phase.substr(0, phase.find(','));
+    const auto now = std::chrono::steady_clock::now();
+    const bool finished = fraction >= 1.0 && this->LastFraction < 1.0;
+    this->LastFraction = fraction;
+    if (name == this->LastPhase && now - this->LastLine < std::chrono::duration<double>(SecondsBetweenLines) &&
+      !finished)
+      return;
+    this->LastPhase = name;
+    this->LastLine = now;
+    std::fprintf(stderr, "progress: %3.0f%% %s\n", 100.0 * fraction, phase.c_str());
+    std::fflush(stderr);
+  }
+
+  vtkIsoTetMesher* Mesher;
+  bool Quiet;
+  bool Started = false;
+  std::string LastPhase;
+  double LastFraction = 0;
+  std::chrono::steady_clock::time_point LastLine;
+  vtkNew<vtkCallbackCommand> Callback;
+};
+
 /// Drops the field arrays holding seconds, the only part of a run that varies.
 void RemoveTimings(vtkFieldData* fields)
 {
@@ -528,7 +625,7 @@ int Run(int argc, char* argv[])
     PrintUsage();
     return 0;
   }
-  MessageCollector messages;
+  MessageCollector messages(!args.quiet);
   vtkSmartPointer<vtkPolyData> surface = ReadSurface(args.input, messages);
   messages.PrintWarnings(args.quiet);
 
@@ -557,7 +654,7 @@ int Run(int argc, char* argv[])
   mesher->SetManifoldBoundary(args.manifold);
   mesher->SetSeed(args.seed);
   mesher->SetMaxVertices(args.maxVertices);
-  mesher->SetGenerateMesh(!args.analyzeOnly);
+  mesher->SetGenerateMesh(!args.analyzeOnly && !args.estimateOnly);
   if (!args.sizingField.empty())
   {
     mesher->SetInputData(1, ReadField(args.sizingField, messages));
@@ -565,6 +662,7 @@ int Run(int argc, char* argv[])
     mesher->SetApproximationArrayName(args.approxArray.c_str());
   }
 
+  ProgressPrinter printer(mesher, args.quiet);
   const auto start = std::chrono::steady_clock::now();
   mesher->Update();
   const double seconds =
@@ -574,7 +672,8 @@ int Run(int argc, char* argv[])
   vtkPolyData* features = mesher->GetSurfaceFeaturesOutput();
   if (features->GetNumberOfPoints() > 0)
   {
-    PrintAnalysis(features);
+    if (!printer.MeshingStarted())
+      PrintAnalysis(features);
     if (!args.features.empty())
     {
       MessageCollector writerMessages;
@@ -582,7 +681,9 @@ int Run(int argc, char* argv[])
     }
   }
   messages.ThrowIfError();
-  if (args.analyzeOnly)
+  if (args.estimateOnly)
+    PrintEstimate(mesher);
+  if (args.analyzeOnly || args.estimateOnly)
     return 0;
 
   vtkUnstructuredGrid* mesh = mesher->GetOutput();

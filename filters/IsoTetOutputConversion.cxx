@@ -105,8 +105,17 @@ void AddSurfaceCounts(const isotet::InputComplex& complex, vtkFieldData* fields)
   AddFieldValue(fields, "Subdomains", complex.subdomainCount());
 }
 
+void AddEstimateValues(const isotet::SizeEstimate& estimate, vtkFieldData* fields)
+{
+  AddFieldValue(fields, "EstimatedVertices", estimate.vertices);
+  AddFieldValue(fields, "EstimatedTets", estimate.tets);
+  AddFieldValue(fields, "EstimatedSeconds", estimate.seconds);
+  AddFieldValue(fields, "EstimatedMegabytes", estimate.megabytes);
+}
+
 void AddRunStatistics(const isotet::MeshStatistics& stats, vtkFieldData* fields)
 {
+  AddEstimateValues(stats.estimate, fields);
   AddFieldValue(fields, "Rounds", stats.rounds);
   AddFieldValue(fields, "RelaxedRounds", stats.relaxedRounds);
   AddFieldValue(fields, "InitialVertices", stats.initialVertices);
@@ -241,6 +250,11 @@ void TetMeshToUnstructuredGrid(const isotet::TetMesh& mesh, vtkUnstructuredGrid*
   vtkNew<vtkFieldData> fields;
   AddRunStatistics(mesh.stats, fields);
   output->SetFieldData(fields);
+}
+
+void AddEstimate(const isotet::SizeEstimate& estimate, vtkPolyData* output)
+{
+  AddEstimateValues(estimate, output->GetFieldData());
 }
 
 void BoundaryToPolyData(const isotet::TetMesh& mesh, vtkPolyData* output)

@@ -17,6 +17,10 @@ namespace isotet_vtk
 /// Tips, Cusps, Components, Cavities, Subdomains (one value each).
 void SurfaceFeaturesToPolyData(const isotet::InputComplex& complex, vtkPolyData* output);
 
+/// The estimate of a run as field data: EstimatedVertices, EstimatedTets,
+/// EstimatedSeconds, EstimatedMegabytes.
+void AddEstimate(const isotet::SizeEstimate& estimate, vtkPolyData* output);
+
 /// VTK_TETRA cells with SubdomainId, MinDihedralAngle, MaxDihedralAngle, RadiusEdgeRatio; points with
 /// Dimension and FeatureIndex; the run statistics as field data.
 void TetMeshToUnstructuredGrid(const isotet::TetMesh& mesh, vtkUnstructuredGrid* output);

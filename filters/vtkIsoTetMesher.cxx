@@ -23,6 +23,7 @@
 #include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
+#include <functional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -49,8 +50,10 @@ enum ArrayIndex
 class ProgressAdapter : public isotet::ProgressMonitor
 {
 public:
-  explicit ProgressAdapter(vtkIsoTetMesher* filter)
+  /// onEstimate: records the estimate in the filter (its setter is private).
+  ProgressAdapter(vtkIsoTetMesher* filter, std::function<void(const isotet::SizeEstimate&)> onEstimate)
     : Filter(filter)
+    , OnEstimate(std::move(onEstimate))
   {
   }
 
@@ -67,6 +70,8 @@ public:
     this->Filter->UpdateProgress(0.05 + 0.95 * this->Fraction);
   }
 
+  void estimated(const isotet::SizeEstimate& estimate) override { this->OnEstimate(estimate); }
+
   bool abortRequested() override { return this->Filter->CheckAbort(); }
 
   void warning(const std::string& message) override
@@ -76,6 +81,7 @@ public:
 
 private:
   vtkIsoTetMesher* Filter;
+  std::function<void(const isotet::SizeEstimate&)> OnEstimate;
   double Fraction = 0;
 };
 
@@ -322,11 +328,6 @@ int vtkIsoTetMesher::RequestData(
     isotet_vtk::SurfaceFeaturesToPolyData(complex, features);
     analysed = true;
     this->UpdateProgress(0.05);
-    if (!this->GenerateMesh)
-    {
-      this->UpdateProgress(1.0);
-      return 1;
-    }
 
     // vtkSetVector2Macro cannot clamp a pair against itself: checked here, after the
     // analysis, so that Surface Features is still filled.
@@ -343,10 +344,22 @@ int vtkIsoTetMesher::RequestData(
     {
       vtkWarningMacro("A sizing array name is set but no sizing field is connected (port 1).");
     }
-    ProgressAdapter monitor(this);
+    const isotet::MeshOptions options = this->MakeMeshOptions();
+    if (!this->GenerateMesh)
+    {
+      // Analysis only: what a run would cost is part of the answer.
+      const isotet::SizeEstimate estimate = isotet::estimateMesh(complex, criteria, options);
+      this->SetEstimate(estimate);
+      isotet_vtk::AddEstimate(estimate, features);
+      this->UpdateProgress(1.0);
+      return 1;
+    }
+    // The core estimates the run before it starts (ProgressAdapter::estimated), and warns
+    // when it is large.
+    ProgressAdapter monitor(this, [this](const isotet::SizeEstimate& e) { this->SetEstimate(e); });
     // The core warns through the monitor when a limit or an abort stopped it.
-    const isotet::TetMesh mesh =
-      isotet::generateMesh(complex, criteria, this->MakeMeshOptions(), &monitor);
+    const isotet::TetMesh mesh = isotet::generateMesh(complex, criteria, options, &monitor);
+    isotet_vtk::AddEstimate(mesh.stats.estimate, features);
     isotet_vtk::TetMeshToUnstructuredGrid(mesh, tetrahedra);
     isotet_vtk::BoundaryToPolyData(mesh, boundary);
     this->UpdateProgress(1.0);
@@ -371,6 +384,14 @@ int vtkIsoTetMesher::RequestData(
   if (!analysed)
     features->Initialize();
   return 1;
+}
+
+void vtkIsoTetMesher::SetEstimate(const isotet::SizeEstimate& estimate)
+{
+  this->EstimatedVertices = estimate.vertices;
+  this->EstimatedTets = estimate.tets;
+  this->EstimatedSeconds = estimate.seconds;
+  this->EstimatedMegabytes = estimate.megabytes;
 }
 
 void vtkIsoTetMesher::PrintSelf(ostream& os, vtkIndent indent)

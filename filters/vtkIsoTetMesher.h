@@ -25,7 +25,9 @@
  * Output port 2 "Surface Features" (vtkPolyData): the analysed input, filled even when
  * meshing fails or GenerateMesh is off: triangles with PatchId, one polyline per crease
  * with CreaseId, one vertex cell per feature vertex with FeatureKind (0 corner, 1 dart,
- * 2 tip, 3 cusp); each array is -1 on the other cell types. Field data holds the counts.
+ * 2 tip, 3 cusp); each array is -1 on the other cell types. Field data holds the counts
+ * and the estimate of the run (EstimatedVertices, EstimatedTets, EstimatedSeconds,
+ * EstimatedMegabytes).
  *
  * Errors (invalid surface, meshing failure) are reported with vtkErrorMacro; the affected
  * outputs are left empty and RequestData still succeeds, so pipelines never crash.
@@ -43,6 +45,7 @@ class vtkPolyData;
 namespace isotet
 {
 struct Criteria;
+struct SizeEstimate;
 struct MeshOptions;
 struct SurfaceInput;
 }
@@ -215,6 +218,19 @@ public:
   vtkGetStringMacro(ApproximationArrayName);
   ///@}
 
+  ///@{
+  /**
+   * What the last run was estimated to cost, before meshing began (-1 before any):
+   * vertices, tets, seconds and megabytes on a 2-core reference machine. Set right after
+   * the input analysis, also when GenerateMesh is off, so a progress observer can read
+   * them when meshing starts. The outputs' field data carries them too (Estimated*).
+   */
+  vtkGetMacro(EstimatedVertices, double);
+  vtkGetMacro(EstimatedTets, double);
+  vtkGetMacro(EstimatedSeconds, double);
+  vtkGetMacro(EstimatedMegabytes, double);
+  ///@}
+
   /** Connects the optional sizing field (input port 1). */
   void SetSizingFieldConnection(vtkAlgorithmOutput* output)
   {
@@ -256,6 +272,10 @@ protected:
   bool GenerateMesh = true;
   char* SizingArrayName = nullptr;
   char* ApproximationArrayName = nullptr;
+  double EstimatedVertices = -1;
+  double EstimatedTets = -1;
+  double EstimatedSeconds = -1;
+  double EstimatedMegabytes = -1;
 
 private:
 #ifndef __VTK_WRAP__
@@ -265,6 +285,8 @@ private:
   /// The criteria and options from the properties (sizing fields are added by the caller).
   isotet::Criteria MakeCriteria() const;
   isotet::MeshOptions MakeMeshOptions() const;
+  /// Records the estimate of the run (the Estimated* getters); called before meshing.
+  void SetEstimate(const isotet::SizeEstimate& estimate);
 #endif
 
   /// The user-selected array `index` of `data`, or null for "None", absent, or no data.

@@ -8,6 +8,7 @@
 #include "PscMembership.h"
 #include "RefinementCriteria.h"
 #include "RestrictedDelaunay.h"
+#include "SizeEstimate.h"
 #include "SizingField.h"
 #include "SliverPerturber.h"
 #include "isotet/InputComplex.h"
@@ -17,7 +18,9 @@
 #include <algorithm>
 #include <chrono>
 #include <map>
+#include <cmath>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -313,6 +316,65 @@ TetMesh extractMesh(const Delaunay& tr, const SurfaceOracle& oracle, const Simil
 namespace detail {
 namespace {
 
+/// The estimate for a run on the complex in the canonical frame.
+SizeEstimate estimateInFrame(const InputComplex& complex, const ResolvedCriteria& criteria,
+                             const SurfaceOracle* oracle, const MeshOptions& options)
+{
+  const SizeModel model(complex, criteria, oracle, options);
+  SizeEstimate estimate = model.estimate();
+  model.findScaleToFit(estimate, 0.9 * options.maxVertices);
+  return estimate;
+}
+
+std::string roughly(double count)
+{
+  std::ostringstream text;
+  text.precision(2);
+  if (count >= 1e6)
+    text << count / 1e6 << " M";
+  else if (count >= 1e4)
+    text << std::lround(count / 1e3) << " K";
+  else
+    text << std::lround(count);
+  return text.str();
+}
+
+/// The warnings a large or over-limit estimate deserves, before meshing starts. Sizes
+/// are named in world units (`frameScale` maps canonical lengths back).
+void warnAboutEstimate(const SizeEstimate& e, const ResolvedCriteria& criteria, const MeshOptions& options,
+                       double frameScale, ProgressMonitor* monitor)
+{
+  if (!monitor)
+    return;
+  std::ostringstream cost;
+  cost.precision(2);
+  cost << "~" << roughly(e.vertices) << " vertices and ~" << roughly(e.tets) << " tets (~" << e.seconds << " s, ~"
+       << e.megabytes << " MB on a 2-core reference machine)";
+  if (e.vertices > options.maxVertices)
+  {
+    std::ostringstream fit;
+    fit.precision(3);
+    if (criteria.sizeField)
+      fit << "sizes about " << e.sizeScaleToFit << " times larger";
+    else
+      fit << "a maximum edge length of about " << e.sizeScaleToFit * criteria.sizeConstant * frameScale;
+    if (e.approximationScaleToFit > 1)
+    {
+      if (criteria.approximationField)
+        fit << " and approximation errors about " << e.approximationScaleToFit << " times larger";
+      else
+        fit << " and an approximation error of about "
+            << e.approximationScaleToFit * criteria.approximationConstant * frameScale;
+    }
+    monitor->warning("the criteria call for " + cost.str() + ", more than the vertex limit (MaxVertices " +
+                     std::to_string(options.maxVertices) + "): refinement will stop there, coarser than asked; " +
+                     fit.str() + " would fit");
+  }
+  else if (e.tets > LargeRunTets)
+    monitor->warning("a large run: the criteria call for " + cost.str() +
+                     "; lengths are absolute, in the input's units");
+}
+
 /// The user's criteria expressed in the canonical frame: lengths divided by its scale,
 /// fields evaluated at the world point. Ratios and flags do not change.
 Criteria criteriaInFrame(const Criteria& world, const Similarity& frame)
@@ -343,9 +405,13 @@ TetMesh meshInCanonicalFrame(const InputComplex& complex, const Criteria& criter
   const ResolvedCriteria target = resolveCriteria(criteria, complex);
   MeshStatistics stats;
 
+  const SurfaceOracle oracle(complex);
+  stats.estimate = estimateInFrame(complex, target, &oracle, options);
+  if (monitor)
+    monitor->estimated(stats.estimate);
+  warnAboutEstimate(stats.estimate, target, options, frame.scale, monitor);
   if (monitor)
     monitor->progress("initialization", 0, 0.0);
-  const SurfaceOracle oracle(complex);
   const PscMembership membership(complex);
   Delaunay tr;
   int nextId = 0;
@@ -438,6 +504,18 @@ TetMesh meshInCanonicalFrame(const InputComplex& complex, const Criteria& criter
 
 } // namespace
 } // namespace detail
+
+SizeEstimate estimateMesh(const InputComplex& complex, const Criteria& criteria, const MeshOptions& options)
+{
+  const Similarity frame = complex.canonicalFrame();
+  const InputComplex local = complex.inFrame(frame);
+  const detail::ResolvedCriteria target = detail::resolveCriteria(detail::criteriaInFrame(criteria, frame), local);
+  // The oracle (an AABB tree) is only needed to sample a sizing field inside the volume.
+  if (!target.sizeField)
+    return detail::estimateInFrame(local, target, nullptr, options);
+  const SurfaceOracle oracle(local);
+  return detail::estimateInFrame(local, target, &oracle, options);
+}
 
 TetMesh generateMesh(const InputComplex& complex, const Criteria& criteria, const MeshOptions& options,
                      ProgressMonitor* monitor)

@@ -9,6 +9,12 @@ foreach(test_source IN LISTS ISOTET_CORE_TESTS)
   target_compile_definitions(${test_name} PRIVATE
     ISOTET_DATA_DIR="${ISOTET_DATA_DIR}"
     ISOTET_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
+  # The estimate's runs at 2% and 1% of the diagonal take minutes: not for the ASan stage,
+  # which runs the "core" label.
+  set(label core)
+  if(test_name STREQUAL "test_size_estimate")
+    set(label estimate)
+  endif()
   gtest_discover_tests(${test_name} TEST_PREFIX "core." DISCOVERY_TIMEOUT 120
-    PROPERTIES LABELS core)
+    PROPERTIES LABELS ${label})
 endforeach()

@@ -112,8 +112,10 @@ TEST(MesherBehaviour, VertexLimitWarnsAndStillGivesAValidMesh)
   EXPECT_TRUE(m.stats.hitVertexLimit);
   EXPECT_FALSE(m.stats.hitRoundLimit);
   EXPECT_GT(m.stats.remainingBadElements, 0);
-  ASSERT_EQ(monitor.warnings.size(), 1u);
-  EXPECT_NE(monitor.warnings[0].find("vertex limit"), std::string::npos);
+  // First the estimate's warning that the run will not fit, then the stop itself.
+  ASSERT_EQ(monitor.warnings.size(), 2u);
+  EXPECT_NE(monitor.warnings[0].find("MaxVertices 400"), std::string::npos);
+  EXPECT_NE(monitor.warnings[1].find("refinement stopped at the vertex limit"), std::string::npos);
   EXPECT_LE(static_cast<int>(m.points.size()), options.maxVertices);
   expectValidMesh(m);
 }

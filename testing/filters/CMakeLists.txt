@@ -18,13 +18,14 @@ gtest_discover_tests(TestIsoTetMesher TEST_PREFIX "filters." DISCOVERY_TIMEOUT 1
 # bad input. RunCommand.cmake checks exit code and output together.
 set(run_command "${CMAKE_CURRENT_SOURCE_DIR}/RunCommand.cmake")
 function(isotet_cli_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "EXIT;STDOUT;STDERR;FILE" "ARGS")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "EXIT;STDOUT;STDERR;FILE;NO_FILE" "ARGS")
   add_test(NAME "cli.${name}" COMMAND ${CMAKE_COMMAND}
     "-DCOMMAND=$<TARGET_FILE:isotet-mesh>;${arg_ARGS}"
     "-DEXPECT_EXIT=${arg_EXIT}"
     "-DEXPECT_STDOUT=${arg_STDOUT}"
     "-DEXPECT_STDERR=${arg_STDERR}"
     "-DEXPECT_FILE=${arg_FILE}"
+    "-DEXPECT_NO_FILE=${arg_NO_FILE}"
     -P "${run_command}")
   set_tests_properties("cli.${name}" PROPERTIES LABELS cli)
 endfunction()
@@ -118,6 +119,23 @@ isotet_cli_test(mesh_part_defaults
   ARGS "${part_off}" -o "${cli_out}/part-defaults.vtu" --quiet
   EXIT 0
   STDOUT "mesh: vertices [1-9][0-9]*, tets [1-9][0-9]*, min dihedral [0-9.]+, max dihedral [0-9.]+, tets under 10 deg [0-9]+, under 15 deg [0-9]+, seconds [0-9.]+, slivers left [0-9]+.optimization: passes [1-9][0-9]*, moved [0-9]+, locked [0-9.]+, seconds [0-9.]+.perturbation: slivers [0-9]+, removed [0-9]+, left [0-9]+, seconds [0-9.]+$")
+
+# The estimate: printed before meshing (with the analysis), alone with --estimate-only,
+# which exits 0 and writes no mesh even when given -o; progress on stderr unless --quiet.
+isotet_cli_test(estimate_only_writes_no_mesh
+  ARGS "${part_off}" --estimate-only -o "${cli_out}/estimate-only.vtu"
+  EXIT 0
+  STDOUT "^surface: points 175, triangles 346, [^\n]*\nestimate: ~[1-9][0-9]* vertices, ~[1-9][0-9]* tets, ~[0-9.]+ s, ~[0-9.]+ MB[^\n]*$"
+  NO_FILE "${cli_out}/estimate-only.vtu")
+isotet_cli_test(mesh_prints_estimate_then_progress
+  ARGS "${part_off}" -o "${cli_out}/part-progress.vtu" --optimizer none --no-perturb
+  EXIT 0
+  STDOUT "^surface: [^\n]*\nestimate: ~[1-9][0-9]* vertices, ~[1-9][0-9]* tets[^\n]*\nmesh: vertices "
+  STDERR "progress: +[0-9]+% initialization.*progress: +[0-9]+% refinement, round [0-9]+.*progress: 100% ")
+isotet_cli_test(over_limit_estimate_warns
+  ARGS "${part_off}" -o "${cli_out}/part-limited.vtu" --optimizer none --no-perturb --max-vertices 300
+  EXIT 0
+  STDERR "^warning: the criteria call for ~[0-9]+ vertices [^\n]*MaxVertices 300[^\n]*would fit\nprogress: ")
 
 add_test(NAME cli.sizing_field COMMAND ${CMAKE_COMMAND}
   "-DMESH=$<TARGET_FILE:isotet-mesh>"

@@ -1,8 +1,12 @@
 # Runs COMMAND and checks its exit code and the regular expressions its stdout and stderr
 # must match. Usage: cmake -DCOMMAND=prog;args -DEXPECT_EXIT=0 [-DEXPECT_STDOUT=re]
-#                          [-DEXPECT_STDERR=re] [-DEXPECT_FILE=path] -P RunCommand.cmake
+#                          [-DEXPECT_STDERR=re] [-DEXPECT_FILE=path] [-DEXPECT_NO_FILE=path]
+#                          -P RunCommand.cmake
 if(EXPECT_FILE)
   file(REMOVE "${EXPECT_FILE}")
+endif()
+if(EXPECT_NO_FILE)
+  file(REMOVE "${EXPECT_NO_FILE}")
 endif()
 execute_process(COMMAND ${COMMAND}
   RESULT_VARIABLE exit_code
@@ -23,4 +27,7 @@ if(EXPECT_STDERR AND NOT err MATCHES "${EXPECT_STDERR}")
 endif()
 if(EXPECT_FILE AND NOT EXISTS "${EXPECT_FILE}")
   message(FATAL_ERROR "the command did not write ${EXPECT_FILE}")
+endif()
+if(EXPECT_NO_FILE AND EXISTS "${EXPECT_NO_FILE}")
+  message(FATAL_ERROR "the command wrote ${EXPECT_NO_FILE}")
 endif()

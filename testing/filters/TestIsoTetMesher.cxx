@@ -747,6 +747,67 @@ TEST(IsoTetMesherMesh, ReportsProgressWithPhaseNames)
   EXPECT_EQ(fractions.back(), 1.0);
 }
 
+TEST(IsoTetMesherMesh, AnOverLimitEstimateWarnsBeforeMeshingProgress)
+{
+  // Warnings and progress texts in the order they come.
+  vtkNew<vtkIsoTetMesher> mesher;
+  std::vector<std::string> events;
+  struct Record
+  {
+    vtkIsoTetMesher* mesher;
+    std::vector<std::string>* events;
+  } record{ mesher, &events };
+  vtkNew<vtkCallbackCommand> onEvent;
+  onEvent->SetClientData(&record);
+  onEvent->SetCallback([](vtkObject*, unsigned long event, void* data, void* text) {
+    auto* r = static_cast<Record*>(data);
+    if (event == vtkCommand::WarningEvent)
+      r->events->push_back(std::string("warning: ") + static_cast<const char*>(text));
+    else if (r->mesher->GetProgressText())
+      r->events->push_back(std::string("progress: ") + r->mesher->GetProgressText());
+  });
+  mesher->AddObserver(vtkCommand::ProgressEvent, onEvent);
+  mesher->AddObserver(vtkCommand::WarningEvent, onEvent);
+  mesher->SetInputData(Sphere(24));
+  mesher->SetMaxEdgeLength(0.1);
+  mesher->SetMaxVertices(300);
+  mesher->SetOptimizerToNone();
+  mesher->SetPerturbSlivers(false);
+  mesher->Update();
+  const auto warning = std::find_if(events.begin(), events.end(),
+    [](const std::string& e) { return e.find("MaxVertices 300") != std::string::npos; });
+  const auto meshing = std::find_if(events.begin(), events.end(),
+    [](const std::string& e) { return e.rfind("progress: IsoTet: initialization", 0) == 0; });
+  ASSERT_NE(warning, events.end()) << MessageLog::Join(events);
+  ASSERT_NE(meshing, events.end()) << MessageLog::Join(events);
+  EXPECT_LT(warning - events.begin(), meshing - events.begin()) << MessageLog::Join(events);
+  // The estimate is in the filter and in both outputs' field data.
+  EXPECT_GT(mesher->GetEstimatedVertices(), 300);
+  EXPECT_GT(mesher->GetEstimatedTets(), mesher->GetEstimatedVertices());
+  vtkDataArray* onMesh = mesher->GetOutput()->GetFieldData()->GetArray("EstimatedVertices");
+  vtkDataArray* onFeatures =
+    mesher->GetSurfaceFeaturesOutput()->GetFieldData()->GetArray("EstimatedVertices");
+  ASSERT_TRUE(onMesh && onFeatures);
+  EXPECT_EQ(onMesh->GetTuple1(0), mesher->GetEstimatedVertices());
+  EXPECT_EQ(onFeatures->GetTuple1(0), mesher->GetEstimatedVertices());
+}
+
+TEST(IsoTetMesherMesh, AnalysisAloneCarriesTheEstimate)
+{
+  vtkNew<vtkIsoTetMesher> mesher;
+  mesher->SetInputData(Sphere(24));
+  mesher->SetMaxEdgeLength(0.2);
+  mesher->SetGenerateMesh(false);
+  mesher->Update();
+  EXPECT_EQ(mesher->GetOutput()->GetNumberOfCells(), 0);
+  vtkFieldData* fields = mesher->GetSurfaceFeaturesOutput()->GetFieldData();
+  ASSERT_TRUE(fields->GetArray("EstimatedTets"));
+  EXPECT_GT(fields->GetArray("EstimatedVertices")->GetTuple1(0), 100);
+  EXPECT_GT(fields->GetArray("EstimatedSeconds")->GetTuple1(0), 0);
+  EXPECT_GT(fields->GetArray("EstimatedMegabytes")->GetTuple1(0), 0);
+  EXPECT_EQ(fields->GetArray("EstimatedTets")->GetTuple1(0), mesher->GetEstimatedTets());
+}
+
 TEST(IsoTetMesherMesh, AbortAfterTheFirstRoundStopsWithoutCrashing)
 {
   vtkNew<vtkIsoTetMesher> mesher;

@@ -48,6 +48,15 @@ reported = re.search(r"tetrahedra: (\d+), vertices: (\d+)", run.stdout)
 check(reported is not None, "the example printed no tetrahedra count")
 check("tets with a dihedral under 15 degrees" in run.stdout, "the example printed no quality summary")
 check("Rounds:" in run.stdout, "the example printed no run statistics")
+estimate = re.search(r"estimate: ~(\d+) vertices, ~(\d+) tets", run.stdout)
+check(estimate is not None, "the example printed no estimate")
+check(0.5 <= int(estimate.group(1)) / int(reported.group(2)) <= 2.0,
+      "the estimate (%s vertices) is not within a factor 2 of the mesh's %s"
+      % (estimate.group(1), reported.group(2)))
+progress = re.findall(r"progress: +(\d+)% IsoTet: (\w+)", run.stdout)
+check(any(phase == "refinement" for _, phase in progress), "the example printed no refinement progress")
+check(run.stdout.index("estimate:") < run.stdout.index("progress:") < run.stdout.index("tetrahedra:"),
+      "estimate, progress and summary are not in that order")
 
 with open(output, "rb") as written:
     header = written.read(4096)

@@ -3,7 +3,7 @@
 usage:
   pvpython example_mesh_surface.py SURFACE OUTPUT.vtu [--plugin IsoTet.so]
            [--max-edge-length L] [--approximation-error E] [--feature-angle DEG]
-           [--optimizer nodt|lloyd|none] [--no-perturb]
+           [--optimizer nodt|lloyd|none] [--no-perturb] [--quiet]
   mpiexec -n 3 pvbatch example_mesh_surface.py SURFACE OUTPUT.vtu ...
 
 SURFACE is any surface ParaView reads: .stl, .vtp, .vtk (legacy), .ply, .obj (ParaView 5.11
@@ -13,12 +13,17 @@ The plugin is found from --plugin, else from $ISOTET_PLUGIN. By default the mesh
 refined and optimized with Natural ODT, then its slivers are perturbed (the paper's
 pipeline); --optimizer none --no-perturb refines only, which is faster but leaves slivers.
 
+Before meshing it prints the filter's estimate of the run (from an analysis-only pass),
+then the filter's progress as it goes, a line per phase or every few seconds (--quiet: no
+progress).
+
 The .vtu is written inline binary: Debian 12's ParaView 5.11 cannot read the XML writer's
 default appended data back.
 """
 import argparse
 import os
 import sys
+import time
 
 from paraview.simple import *  # noqa: F401,F403 (pvpython idiom)
 from paraview import servermanager
@@ -42,6 +47,7 @@ def parse_arguments():
                         help="default: the filter's, Natural ODT")
     parser.add_argument("--no-perturb", action="store_true",
                         help="no sliver perturbation after the optimization")
+    parser.add_argument("--quiet", action="store_true", help="print no progress")
     arguments = parser.parse_args()
     if not arguments.plugin:
         parser.error("give --plugin PATH/TO/IsoTet.so or set ISOTET_PLUGIN")
@@ -57,6 +63,40 @@ def read_surface(path):
     if reader.GetDataInformation().GetDataSetTypeAsString() != "vtkPolyData":
         return ExtractSurface(Input=reader)
     return reader
+
+
+def print_progress(seconds_between_lines=5.0):
+    """Prints the filters' progress texts: a line when the phase changes, else at most one
+    every few seconds. ParaView relays the progress events of the server side (builtin,
+    pvserver or pvbatch) through the session's progress handler."""
+    handler = servermanager.ActiveConnection.Session.GetProgressHandler()
+    last = {"phase": None, "time": 0.0}
+
+    def on_progress(handler, event):
+        text = handler.GetLastProgressText() or ""
+        phase = text.split(",")[0]
+        now = time.time()
+        if phase == last["phase"] and now - last["time"] < seconds_between_lines:
+            return
+        last.update(phase=phase, time=now)
+        print("progress: %3d%% %s" % (handler.GetLastProgress(), text), flush=True)
+
+    handler.AddObserver("ProgressEvent", on_progress)
+
+
+def print_estimate(mesher):
+    """Runs the analysis alone and prints what meshing will cost, before it starts."""
+    mesher.GenerateMesh = 0
+    mesher.UpdatePipeline()
+    fields = servermanager.Fetch(mesher, idx=2).GetFieldData()
+    mesher.GenerateMesh = 1
+    estimate = fields.GetArray("EstimatedVertices")
+    if estimate is None:
+        return  # the analysis failed: meshing reports why
+    print("estimate: ~%d vertices, ~%d tets, ~%.0f s, ~%.0f MB (2-core reference machine)"
+          % (estimate.GetValue(0), fields.GetArray("EstimatedTets").GetValue(0),
+             fields.GetArray("EstimatedSeconds").GetValue(0),
+             fields.GetArray("EstimatedMegabytes").GetValue(0)), flush=True)
 
 
 def print_quality_summary(mesh):
@@ -93,6 +133,9 @@ if arguments.optimizer:
     mesher.Optimizer = OPTIMIZERS[arguments.optimizer]
 if arguments.no_perturb:
     mesher.PerturbSlivers = 0
+print_estimate(mesher)
+if not arguments.quiet:
+    print_progress()
 mesher.UpdatePipeline()
 
 mesh = servermanager.Fetch(mesher, idx=0)

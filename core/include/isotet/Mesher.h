@@ -54,6 +54,27 @@ struct MeshOptions
   unsigned seed = 0;         ///< multiple-choice selection and perturbation randomness
 };
 
+/// What a run will cost, estimated before it starts from the input and the criteria
+/// (estimateMesh). Counts are within a factor two of the run's on the shared models at
+/// 5% to 1% of the diagonal; seconds and megabytes are for the reference machine.
+struct SizeEstimate
+{
+  double vertices = 0;
+  double tets = 0;
+  double seconds = 0;
+  double megabytes = 0;
+  double volumeVertices = 0;  ///< of `vertices`: inside the volume
+  double surfaceVertices = 0; ///< of `vertices`: on the surface and the creases
+  /// The smallest factor (>= 1) on every size that brings the estimate within 90% of
+  /// MeshOptions::maxVertices; 1 when it fits already. When the approximation bound
+  /// alone calls for more vertices, both are scaled: approximationScaleToFit > 1.
+  double sizeScaleToFit = 1;
+  double approximationScaleToFit = 1;
+};
+
+/// Runs at or above this many estimated tets are announced with a warning.
+constexpr double LargeRunTets = 1e6;
+
 /// Callbacks for long runs. Called between batches on the calling thread.
 class ProgressMonitor
 {
@@ -62,6 +83,8 @@ public:
   /// phase: "initialization", "refinement", ...; fraction in [0, 1] is an estimate.
   virtual void progress(const std::string& phase, int round, double fraction) = 0;
   virtual bool abortRequested() { return false; }
+  /// The run's estimate, made before its first progress call.
+  virtual void estimated(const SizeEstimate&) {}
   virtual void warning(const std::string& message) = 0;
 };
 
@@ -93,6 +116,7 @@ struct MeshStatistics
   /// whose dual Voronoi edge misses the surface, and restricted facets inside the mesh.
   int boundaryFacetsNotRestricted = 0;
   int restrictedFacetsInside = 0;
+  SizeEstimate estimate; ///< made before meshing began
 };
 
 /// The restricted Delaunay triangulation as plain arrays.
@@ -114,6 +138,10 @@ struct TetMesh
 /// hitting a limit or an abort returns a valid (possibly partial) mesh with stats set.
 TetMesh generateMesh(const InputComplex& complex, const Criteria& criteria,
                      const MeshOptions& options, ProgressMonitor* monitor = nullptr);
+
+/// The estimate generateMesh makes before it starts (same input, criteria and options).
+/// Throws std::runtime_error for criteria that generateMesh would refuse.
+SizeEstimate estimateMesh(const InputComplex& complex, const Criteria& criteria, const MeshOptions& options);
 
 /// Dihedral angles of a tetrahedron, in degrees: minimum and maximum.
 std::array<double, 2> dihedralAngleRange(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
