@@ -21,6 +21,8 @@ PACKAGES=(
   libxml2-dev zlib1g-dev liblzma-dev mpi-default-dev mpi-default-bin python3-mpi4py libxt-dev
   # headless GUI tests
   xvfb xauth
+  # the comparison (testing/bench/compare.sh): the peers, and GNU time for peak memory
+  tetgen gmsh time
 )
 
 missing=()

@@ -1,7 +1,10 @@
-# isotet-bench: IsoTet (refinement alone, with Lloyd or Natural ODT, the full pipeline)
-# against CGAL's make_mesh_3 (refinement alone, with ODT, with ODT, perturbation and
-# exudation) on the shared models. A measurement program, not a test; CGAL Mesh_3 is
-# linked here only as the peer, never by the product.
+# The benchmarks: measurement programs, not tests; CGAL Mesh_3 is linked here only as
+# the peer, never by the product.
+# - isotet-bench: IsoTet (refinement alone, with Lloyd or Natural ODT, the full pipeline)
+#   against CGAL's make_mesh_3 (refinement alone, with ODT, with ODT, perturbation and
+#   exudation) in one process, on the shared models.
+# - isotet-cgal-mesh and isotet-quality: the peer as a program of its own, and the one
+#   quality routine on mesh files, for compare.sh (IsoTet, CGAL, TetGen, Gmsh).
 #
 # Inside the IsoTet build: -DISOTET_BUILD_BENCHMARKS=ON (testing/CMakeLists.txt adds this folder).
 # Standalone:  cmake -S testing/bench -B build-bench -G Ninja && cmake --build build-bench
@@ -22,3 +25,30 @@ find_package(CGAL REQUIRED)
 add_executable(isotet-bench isotet-bench.cpp)
 target_link_libraries(isotet-bench PRIVATE IsoTet::Core CGAL::CGAL)
 target_compile_definitions(isotet-bench PRIVATE ISOTET_DATA_DIR="${ISOTET_DATA_DIR}")
+
+add_executable(isotet-cgal-mesh isotet-cgal-mesh.cpp)
+target_link_libraries(isotet-cgal-mesh PRIVATE IsoTet::Core CGAL::CGAL)
+
+# The quality routine and its readers, checked on tets whose figures are known.
+find_package(GTest)
+if(GTest_FOUND)
+  add_executable(test_quality test_quality.cpp)
+  target_link_libraries(test_quality PRIVATE IsoTet::Core CGAL::CGAL GTest::gtest_main)
+  include(GoogleTest)
+  gtest_discover_tests(test_quality TEST_PREFIX "bench." PROPERTIES LABELS bench)
+endif()
+
+# isotet-quality reads IsoTet's .vtu with VTK: in the full build only.
+if(TARGET VTK::IOXML)
+  add_executable(isotet-quality isotet-quality.cpp)
+  target_link_libraries(isotet-quality PRIVATE IsoTet::Core CGAL::CGAL VTK::IOXML VTK::CommonDataModel)
+  # The comparison command itself, on one small model at one size: every tool runs,
+  # every figure comes out of the quality routine, the table is complete.
+  if(NOT ISOTET_CORE_ONLY) # isotet-mesh is built
+    add_test(NAME bench.compare_part
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare.sh --no-build --build-dir ${CMAKE_BINARY_DIR}
+        --out ${CMAKE_CURRENT_BINARY_DIR}/compare-ci --figures ${CMAKE_CURRENT_BINARY_DIR}/compare-ci/figures
+        --size 0.08 --check ${ISOTET_DATA_DIR}/part.off)
+    set_tests_properties(bench.compare_part PROPERTIES LABELS bench TIMEOUT 900)
+  endif()
+endif()

@@ -14,17 +14,8 @@
 #include "isotet/Mesher.h"
 #include "isotet/SurfaceIO.h"
 
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/AABB_triangle_primitive.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Mesh_complex_3_in_triangulation_3.h>
-#include <CGAL/Mesh_criteria_3.h>
-#include <CGAL/Mesh_triangulation_3.h>
-#include <CGAL/Polyhedral_mesh_domain_with_features_3.h>
-#include <CGAL/Random.h>
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/make_mesh_3.h>
+#include "CgalPeer.h"
+#include "MeshQualityRoutine.h"
 
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -43,13 +34,7 @@
 
 namespace {
 
-/// What every row is measured on: the tets and the boundary triangles, as plain arrays.
-struct PlainMesh
-{
-  std::vector<isotet::Vec3> points;
-  std::vector<std::array<int, 4>> tets;
-  std::vector<std::array<int, 3>> boundary;
-};
+using isotet::bench::PlainMesh;
 
 struct Result
 {
@@ -70,68 +55,24 @@ struct Setup
   double cgalTimeLimit = 0;
 };
 
-using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-
-/// Largest distance from the vertices and centroids of `from` to the triangles of `to`.
-double oneSidedDistance(const std::vector<K::Triangle_3>& from, const std::vector<K::Triangle_3>& to)
-{
-  using Primitive = CGAL::AABB_triangle_primitive<K, std::vector<K::Triangle_3>::const_iterator>;
-  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
-  if (from.empty() || to.empty())
-    return std::numeric_limits<double>::infinity();
-  Tree tree(to.begin(), to.end());
-  tree.accelerate_distance_queries();
-  double worst = 0;
-  for (const K::Triangle_3& t : from)
-  {
-    for (int i = 0; i < 3; ++i)
-      worst = std::max(worst, tree.squared_distance(t[i]));
-    worst = std::max(worst, tree.squared_distance(CGAL::centroid(t[0], t[1], t[2])));
-  }
-  return std::sqrt(worst);
-}
-
-std::vector<K::Triangle_3> triangles(const std::vector<isotet::Vec3>& points,
-                                     const std::vector<std::array<int, 3>>& faces)
-{
-  auto point = [&](int i) { return K::Point_3(points[i][0], points[i][1], points[i][2]); };
-  std::vector<K::Triangle_3> out;
-  out.reserve(faces.size());
-  for (const auto& f : faces)
-    out.emplace_back(point(f[0]), point(f[1]), point(f[2]));
-  return out;
-}
-
-/// The one quality routine: counts, dihedral angles, longest edge, Hausdorff distance.
+/// The benchmarks' one quality routine (MeshQualityRoutine.h), into a row.
 void measure(Result& r, const PlainMesh& m, const Setup& s)
 {
-  std::vector<char> used(m.points.size(), 0);
-  for (const auto& t : m.tets)
-  {
-    const isotet::Vec3 p[4] = {m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]};
-    const auto range = isotet::dihedralAngleRange(p[0], p[1], p[2], p[3]);
-    r.minDihedral = std::min(r.minDihedral, range[0]);
-    r.maxDihedral = std::max(r.maxDihedral, range[1]);
-    r.under5 += range[0] < 5;
-    r.under10 += range[0] < 10;
-    r.under15 += range[0] < 15;
-    for (int i = 0; i < 4; ++i)
-    {
-      used[t[i]] = 1;
-      for (int j = i + 1; j < 4; ++j)
-        r.maxEdgeOverL = std::max(r.maxEdgeOverL, isotet::distance(p[i], p[j]) / s.size);
-    }
-  }
-  r.tets = static_cast<long>(m.tets.size());
-  r.vertices = static_cast<long>(std::count(used.begin(), used.end(), 1));
-  r.boundaryTriangles = static_cast<long>(m.boundary.size());
-
   std::vector<std::array<int, 3>> inputFaces;
   for (const auto& f : s.surface.faces)
     inputFaces.push_back({f[0], f[1], f[2]});
-  const std::vector<K::Triangle_3> input = triangles(s.surface.points, inputFaces);
-  const std::vector<K::Triangle_3> output = triangles(m.points, m.boundary);
-  r.hausdorff = std::max(oneSidedDistance(input, output), oneSidedDistance(output, input)) / s.diagonal;
+  const isotet::bench::QualityFigures q =
+      isotet::bench::measureQuality(m, isotet::bench::cgalTriangles(s.surface.points, inputFaces), s.diagonal, s.size);
+  r.vertices = q.vertices;
+  r.tets = q.tets;
+  r.boundaryTriangles = q.boundaryTriangles;
+  r.under5 = q.under5;
+  r.under10 = q.under10;
+  r.under15 = q.under15;
+  r.minDihedral = q.minDihedral;
+  r.maxDihedral = q.maxDihedral;
+  r.maxEdgeOverL = q.maxEdgeOverL;
+  r.hausdorff = q.hausdorff;
   r.ok = true;
 }
 
@@ -160,7 +101,7 @@ Result runIsoTet(const Setup& s, const isotet::MeshOptions& options)
   isotet::TetMesh m = isotet::generateMesh(complex, criteria, options);
   r.seconds = secondsSince(start);
   r.peakKb = peakKbNow();
-  PlainMesh plain{std::move(m.points), std::move(m.tets), std::move(m.boundaryTriangles)};
+  PlainMesh plain{std::move(m.points), std::move(m.tets)};
   measure(r, plain, s);
   const auto& st = m.stats;
   if (st.hitVertexLimit || st.hitRoundLimit || st.remainingBadElements)
@@ -175,79 +116,26 @@ Result runIsoTet(const Setup& s, const isotet::MeshOptions& options)
   return r;
 }
 
-using SurfaceMesh = CGAL::Surface_mesh<K::Point_3>;
-using Domain = CGAL::Polyhedral_mesh_domain_with_features_3<K, SurfaceMesh>;
-using Tr = CGAL::Mesh_triangulation_3<Domain, CGAL::Default, CGAL::Sequential_tag>::type;
-using C3t3 = CGAL::Mesh_complex_3_in_triangulation_3<Tr, Domain::Corner_index, Domain::Curve_index>;
-using MeshCriteria = CGAL::Mesh_criteria_3<Tr>;
+using isotet::bench::CgalStages;
+using isotet::bench::facetAngleFor;
 
-/// CGAL's facet_angle bounds the smallest angle; a radius-edge ratio s allows down to asin(1 / (2 s)).
-double facetAngleFor(double ratio) { return std::asin(1.0 / (2.0 * ratio)) * 180.0 / std::acos(-1.0); }
-
-enum class CgalStages
-{
-  Refine,
-  Odt,
-  OdtPerturbExude,
-};
-
-/// matchedRadii scales CGAL's facet and cell size bounds (circumradii): false gives the
-/// literal mapping; true uses the circumradius of an equilateral triangle (L / sqrt 3)
-/// and of a regular tet (L sqrt 6 / 4) of edge L.
+/// matchedRadii: CgalSettings::matchedRadii (radii of the equilateral triangle and the
+/// regular tet of edge L) or the literal mapping.
 Result runCgal(const Setup& s, bool matchedRadii, CgalStages stages)
 {
   Result r;
-  CGAL::get_default_random() = CGAL::Random(s.seed);
-  SurfaceMesh sm;
-  std::vector<SurfaceMesh::Vertex_index> v;
-  for (const auto& p : s.surface.points)
-    v.push_back(sm.add_vertex(K::Point_3(p[0], p[1], p[2])));
-  for (const auto& f : s.surface.faces)
-    sm.add_face(v[f[0]], v[f[1]], v[f[2]]);
-  namespace params = CGAL::parameters;
+  isotet::bench::CgalSettings settings;
+  settings.size = s.size;
+  settings.approximation = s.approximation;
+  settings.ratio = s.ratio;
+  settings.matchedRadii = matchedRadii;
+  settings.stages = stages;
+  settings.timeLimit = s.cgalTimeLimit;
+  settings.seed = s.seed;
   const auto start = Clock::now();
-  Domain domain(sm);
-  domain.detect_features(60);
-  const double facetSize = matchedRadii ? s.size / std::sqrt(3.0) : s.size;
-  const double cellSize = matchedRadii ? s.size * std::sqrt(6.0) / 4 : s.size;
-  MeshCriteria criteria(params::edge_size = s.size, params::facet_angle = facetAngleFor(s.ratio),
-                        params::facet_size = facetSize, params::facet_distance = s.approximation,
-                        params::cell_radius_edge_ratio = s.ratio, params::cell_size = cellSize);
-  const double limit = s.cgalTimeLimit;
-  const C3t3 c3t3 = [&] {
-    if (stages == CgalStages::Refine)
-      return CGAL::make_mesh_3<C3t3>(domain, criteria, params::no_perturb(), params::no_exude());
-    if (stages == CgalStages::Odt)
-      return CGAL::make_mesh_3<C3t3>(domain, criteria, params::odt(params::time_limit = limit),
-                                     params::no_perturb(), params::no_exude());
-    return CGAL::make_mesh_3<C3t3>(domain, criteria, params::odt(params::time_limit = limit),
-                                   params::perturb(params::time_limit = limit),
-                                   params::exude(params::time_limit = limit));
-  }();
+  const PlainMesh m = isotet::bench::runMakeMesh3(s.surface, settings);
   r.seconds = secondsSince(start);
   r.peakKb = peakKbNow();
-
-  PlainMesh m;
-  std::map<Tr::Vertex_handle, int> index;
-  const Tr& tr = c3t3.triangulation();
-  auto indexOf = [&](const Tr::Vertex_handle& vh) {
-    const auto it = index.find(vh);
-    if (it != index.end())
-      return it->second;
-    const auto& p = tr.point(vh).point();
-    m.points.push_back({p.x(), p.y(), p.z()});
-    return index[vh] = static_cast<int>(m.points.size()) - 1;
-  };
-  for (auto c = c3t3.cells_in_complex_begin(); c != c3t3.cells_in_complex_end(); ++c)
-    m.tets.push_back({indexOf(c->vertex(0)), indexOf(c->vertex(1)), indexOf(c->vertex(2)), indexOf(c->vertex(3))});
-  for (auto f = c3t3.facets_in_complex_begin(); f != c3t3.facets_in_complex_end(); ++f)
-  {
-    std::array<int, 3> t;
-    for (int j = 0, k = 0; j < 4; ++j)
-      if (j != f->second)
-        t[k++] = indexOf(f->first->vertex(j));
-    m.boundary.push_back(t);
-  }
   measure(r, m, s);
   return r;
 }
@@ -424,8 +312,8 @@ int main(int argc, char** argv)
       "L*sqrt(6)/4.\n"
       "Measured alike for every row: vertices of the tets; tets under 5/10/15 degrees (smallest dihedral "
       "angle);\nmin/max dihedral angle; 'max e/L' longest tet edge over L; Hausdorff: two-sided distance, in %% "
-      "of the diagonal,\nbetween the input triangles and the mesh's boundary triangles (IsoTet: "
-      "TetMesh::boundaryTriangles; CGAL:\nfacets_in_complex), sampled at the triangles' vertices and centroids, "
+      "of the diagonal,\nbetween the input triangles and the mesh's boundary triangles (the facets "
+      "of one tet only,\nfor every row alike), sampled at the triangles' vertices and centroids, "
       "closest points by CGAL's AABB_tree;\nseconds from the input triangles (feature detection included) to "
       "the mesh; peak MB: the forked child's peak\nRSS when the mesher returns.\n\n",
       sizeFraction, approxFraction, ratio, seed, defaults.optimizationIterations,
