@@ -3,5 +3,6 @@
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${ISOTET_BUILD_DIR:-$root/build}
-bash "$root/scripts/build.sh"
+# The tests include the comparison against the peers (bench.*): build its programs too.
+ISOTET_BENCHMARKS=ON bash "$root/scripts/build.sh"
 ctest --test-dir "$build" --output-on-failure -j 2 --timeout 900

@@ -57,7 +57,7 @@ for tool in isotet-mesh isotet-cgal-mesh isotet-quality; do
 done
 
 diagonal() { # the bbox diagonal of an OFF surface
-  awk 'NR==1 && $1=="OFF" {next} !n {nv=$1; n=1; next} k<nv {for(i=1;i<=3;i++){if(!k||$i<lo[i])lo[i]=$i; if(!k||$i>hi[i])hi[i]=$i}; k++}
+  awk 'NF==0 || $1 ~ /^#/ {next} !off && $1 ~ /OFF$/ {off=1; if (NF > 1) {nv=$2; n=1}; next} !n {nv=$1; n=1; next} k<nv {for(i=1;i<=3;i++){if(!k||$i<lo[i])lo[i]=$i; if(!k||$i>hi[i])hi[i]=$i}; k++}
        END {printf "%.17g\n", sqrt((hi[1]-lo[1])^2+(hi[2]-lo[2])^2+(hi[3]-lo[3])^2)}' "$1"
 }
 calc() { awk "BEGIN { printf \"%.17g\", $1 }"; }
