@@ -308,6 +308,8 @@ int vtkIsoTetMesher::RequestData(
     if (controller->GetLocalProcessId() != 0)
       return 1;
   }
+  // No estimate until this run makes one (a failed run must not show the last one's).
+  this->EstimatedVertices = this->EstimatedTets = this->EstimatedSeconds = this->EstimatedMegabytes = -1;
   // Analysis first: its result (Surface Features) is useful even when meshing fails.
   bool analysed = false;
   try

@@ -17,8 +17,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <map>
 #include <cmath>
+#include <map>
 #include <random>
 #include <sstream>
 #include <stdexcept>
