@@ -118,6 +118,9 @@ _peers_status() {
 # errors, often without a message; when it stopped inside a stage a second
 # run "tetgen -d" (self-intersection check) names the intersecting faces.
 run_tetgen() (
+    # The caller's errexit, nounset or pipefail must not cut the error
+    # handling (pipefail would also make bash report a crashed mesher).
+    set +eu +o pipefail
     fn=run_tetgen
     _peers_defaults
     [[ $# -eq 4 ]] || { _peers_fail $fn "${3:-?}" "usage: run_tetgen IN.off OUTDIR NAME L"; exit 2; }
@@ -155,7 +158,7 @@ run_tetgen() (
     msgs=$(grep -v '^#' "$log")
     # An explicit error message ...
     msg=$(grep -m 1 -E '^(Error|Found|Expected|Syntax error)|Assertion' <<<"$msgs")
-    if [[ -z $msg ]]; then
+    if [[ -z $msg && $rc -ne 0 ]]; then
         # ... else the last top-level line (no timing lines, no indented
         # details, no C++ runtime notice), which names the stage it was in.
         msg=$(grep -vE '^(terminate called| )|seconds|^$' <<<"$msgs" | tail -n 1)
@@ -174,7 +177,8 @@ run_tetgen() (
         esac
     fi
     warn=$(grep -m 1 '^Warning' <<<"$msgs")
-    _peers_fail $fn "$name" "$status${msg:+: $msg}${warn:+ [$warn]}"
+    msg=$(tr -s ' ' <<<"$status${msg:+: $msg}${warn:+ [$warn]}")
+    _peers_fail $fn "$name" "${msg% }"
     exit 1
 )
 
@@ -209,6 +213,9 @@ run_tetgen() (
 # ("N elements remain invalid in surface S").  The volumes are written at the
 # end of NAME.log.
 run_gmsh() (
+    # The caller's errexit, nounset or pipefail must not cut the error
+    # handling (pipefail would also make bash report a crashed mesher).
+    set +eu +o pipefail
     fn=run_gmsh
     _peers_defaults
     [[ $# -eq 5 ]] || { _peers_fail $fn "${3:-?}" "usage: run_gmsh IN.off OUTDIR NAME L FEATURE_ANGLE_DEG"; exit 2; }
@@ -352,6 +359,7 @@ EOF
     else
         status="gmsh wrote no tetrahedra (${nvert:-0} vertices, ${ntri:-0} triangles)"
     fi
-    _peers_fail $fn "$name" "$status${msg:+: $msg}"
+    msg=$(tr -s ' ' <<<"$status${msg:+: $msg}")
+    _peers_fail $fn "$name" "${msg% }"
     exit 1
 )
