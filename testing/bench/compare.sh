@@ -6,22 +6,25 @@
 #
 #   bash testing/bench/compare.sh [--size F] [--approx F] [--ratio S] [--feature-angle A]
 #        [--out DIR] [--scaling] [--scaling-sizes "F F ..."] [--budget SECONDS]
-#        [--figures DIR] [--no-build] [--build-dir DIR] [--check] [MODEL.off ...]
+#        [--figures DIR] [--tool-timeout SECONDS] [--no-build] [--build-dir DIR] [--check]
+#        [MODEL.off ...]
 #
 # F are fractions of each model's bounding-box diagonal (defaults: size 0.05, approximation
 # 0.002), S the radius-edge bound (2), A the feature angle (60). Models default to the
 # repository's fandisk, elephant and part. --scaling adds the series on fandisk (sizes
 # 0.04 0.02 0.01 0.005 by default; a tool skips the sizes after one that took over
 # --budget seconds, default 240, since each halving costs it about eight times more).
-# --figures renders the three PNGs of README with pvbatch. --check (CI) fails when a row
-# that must succeed (IsoTet, CGAL) failed or a figure is missing.
+# --figures renders the three PNGs of README with pvbatch. Each mesher run is killed after
+# --tool-timeout seconds (default 1800; CGAL's make_mesh_3 never ends on an open
+# surface). --check (CI) fails when a row that must succeed (IsoTet, CGAL) failed or a
+# figure is missing.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 here="$root/testing/bench"
 
 size=0.05 approx=0.002 ratio=2 angle=60
 out="" build="${ISOTET_BUILD_DIR:-$root/build}" figures="" scaling=0 check=0 do_build=1
-scaling_sizes="0.04 0.02 0.01 0.005" budget=240
+scaling_sizes="0.04 0.02 0.01 0.005" budget=240 tool_timeout=1800
 models=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -35,9 +38,10 @@ while [ $# -gt 0 ]; do
     --scaling) scaling=1; shift ;;
     --scaling-sizes) scaling_sizes=$2; shift 2 ;;
     --budget) budget=$2; shift 2 ;;
+    --tool-timeout) tool_timeout=$2; shift 2 ;;
     --no-build) do_build=0; shift ;;
     --check) check=1; shift ;;
-    -h|--help) sed -n '2,18p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,21p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     -*) echo "compare.sh: unknown option $1" >&2; exit 2 ;;
     *) models+=("$1"); shift ;;
   esac
@@ -66,7 +70,11 @@ calc() { awk "BEGIN { printf \"%.17g\", $1 }"; }
 # output in $out/NAME.run.log; the exit status is the command's.
 timed() {
   local name=$1; shift
-  /usr/bin/time -f "%e %M" -o "$out/$name.time" "$@" > "$out/$name.run.log" 2>&1
+  /usr/bin/time -f "%e %M" -o "$out/$name.time" timeout -k 10 "$tool_timeout" "$@" > "$out/$name.run.log" 2>&1 || {
+    local status=$?
+    [ $status -ne 124 ] && [ $status -ne 137 ] || echo "killed after the --tool-timeout of $tool_timeout s" >> "$out/$name.run.log"
+    return $status
+  }
 }
 # timed_peer NAME FUNCTION ARGS...: the same for a function of peers.sh, in a shell of
 # its own so that GNU time measures it as a process.
