@@ -41,7 +41,7 @@ while [ $# -gt 0 ]; do
     --tool-timeout) tool_timeout=$2; shift 2 ;;
     --no-build) do_build=0; shift ;;
     --check) check=1; shift ;;
-    -h|--help) sed -n '2,22p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,20p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     -*) echo "compare.sh: unknown option $1" >&2; exit 2 ;;
     *) models+=("$1"); shift ;;
   esac
