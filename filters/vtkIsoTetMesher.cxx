@@ -331,31 +331,46 @@ int vtkIsoTetMesher::RequestData(
     analysed = true;
     this->UpdateProgress(0.05);
 
-    // vtkSetVector2Macro cannot clamp a pair against itself: checked here, after the
-    // analysis, so that Surface Features is still filled.
-    RequireValidLockingInterval(this->LockingInterval);
-    isotet::Criteria criteria = this->MakeCriteria();
-    if (field)
-    {
-      criteria.sizingField = FieldFromArray(field, this->SizingArrayName, "Sizing field");
-      criteria.approximationField =
-        FieldFromArray(field, this->ApproximationArrayName, "Approximation field");
-    }
-    else if ((this->SizingArrayName && *this->SizingArrayName) ||
-      (this->ApproximationArrayName && *this->ApproximationArrayName))
-    {
-      vtkWarningMacro("A sizing array name is set but no sizing field is connected (port 1).");
-    }
-    const isotet::MeshOptions options = this->MakeMeshOptions();
+    // The criteria and options of a run; throws on invalid ones.
+    auto prepareRun = [&](isotet::Criteria& criteria, isotet::MeshOptions& options) {
+      // vtkSetVector2Macro cannot clamp a pair against itself: checked here, after the
+      // analysis, so that Surface Features is still filled.
+      RequireValidLockingInterval(this->LockingInterval);
+      criteria = this->MakeCriteria();
+      if (field)
+      {
+        criteria.sizingField = FieldFromArray(field, this->SizingArrayName, "Sizing field");
+        criteria.approximationField =
+          FieldFromArray(field, this->ApproximationArrayName, "Approximation field");
+      }
+      else if ((this->SizingArrayName && *this->SizingArrayName) ||
+        (this->ApproximationArrayName && *this->ApproximationArrayName))
+      {
+        vtkWarningMacro("A sizing array name is set but no sizing field is connected (port 1).");
+      }
+      options = this->MakeMeshOptions();
+    };
+    isotet::Criteria criteria;
+    isotet::MeshOptions options;
     if (!this->GenerateMesh)
     {
-      // Analysis only: what a run would cost is part of the answer.
-      const isotet::SizeEstimate estimate = isotet::estimateMesh(complex, criteria, options);
-      this->SetEstimate(estimate);
-      isotet_vtk::AddEstimate(estimate, features);
+      // Analysis only never needs the meshing properties; when they are valid, what a run
+      // with them would cost is part of the answer.
+      try
+      {
+        prepareRun(criteria, options);
+        const isotet::SizeEstimate estimate = isotet::estimateMesh(complex, criteria, options);
+        this->SetEstimate(estimate);
+        isotet_vtk::AddEstimate(estimate, features);
+      }
+      catch (const std::exception& error)
+      {
+        vtkWarningMacro("No estimate of the run: " << error.what());
+      }
       this->UpdateProgress(1.0);
       return 1;
     }
+    prepareRun(criteria, options);
     // The core estimates the run before it starts (ProgressAdapter::estimated), and warns
     // when it is large.
     ProgressAdapter monitor(this, [this](const isotet::SizeEstimate& e) { this->SetEstimate(e); });
