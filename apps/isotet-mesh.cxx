@@ -682,7 +682,11 @@ int Run(int argc, char* argv[])
   }
   messages.ThrowIfError();
   if (args.estimateOnly)
+  {
+    if (mesher->GetEstimatedVertices() < 0)
+      throw std::runtime_error("no estimate: the meshing options are invalid (see the warning)");
     PrintEstimate(mesher);
+  }
   if (args.analyzeOnly || args.estimateOnly)
     return 0;
 
