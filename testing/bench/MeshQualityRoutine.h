@@ -5,6 +5,7 @@
 #pragma once
 
 #include "isotet/Geometry.h"
+#include "isotet/InputComplex.h"
 #include "isotet/Mesher.h"
 
 #include <CGAL/AABB_traits.h>
@@ -55,6 +56,32 @@ inline std::vector<Kernel::Triangle_3> cgalTriangles(const std::vector<Vec3>& po
   for (const auto& f : faces)
     out.emplace_back(point(f[0]), point(f[1]), point(f[2]));
   return out;
+}
+
+/// The input surface's triangles, for the Hausdorff distance (faces are triangles: the
+/// input checks refuse anything else).
+inline std::vector<Kernel::Triangle_3> inputTriangles(const SurfaceInput& surface)
+{
+  std::vector<std::array<int, 3>> faces;
+  faces.reserve(surface.faces.size());
+  for (const auto& f : surface.faces)
+    faces.push_back({f[0], f[1], f[2]});
+  return cgalTriangles(surface.points, faces);
+}
+
+/// The diagonal of the points' bounding box, the unit of every relative criterion.
+inline double boundingDiagonal(const std::vector<Vec3>& points)
+{
+  if (points.empty())
+    return 0;
+  Vec3 lo = points.front(), hi = lo;
+  for (const auto& p : points)
+    for (int k = 0; k < 3; ++k)
+    {
+      lo[k] = std::min(lo[k], p[k]);
+      hi[k] = std::max(hi[k], p[k]);
+    }
+  return distance(lo, hi);
 }
 
 /// Largest distance from the vertices and centroids of `from` to the triangles of `to`.

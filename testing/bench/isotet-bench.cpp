@@ -58,11 +58,8 @@ struct Setup
 /// The benchmarks' one quality routine (MeshQualityRoutine.h), into a row.
 void measure(Result& r, const PlainMesh& m, const Setup& s)
 {
-  std::vector<std::array<int, 3>> inputFaces;
-  for (const auto& f : s.surface.faces)
-    inputFaces.push_back({f[0], f[1], f[2]});
   const isotet::bench::QualityFigures q =
-      isotet::bench::measureQuality(m, isotet::bench::cgalTriangles(s.surface.points, inputFaces), s.diagonal, s.size);
+      isotet::bench::measureQuality(m, isotet::bench::inputTriangles(s.surface), s.diagonal, s.size);
   r.vertices = q.vertices;
   r.tets = q.tets;
   r.boundaryTriangles = q.boundaryTriangles;
@@ -336,14 +333,7 @@ int main(int argc, char** argv)
       std::fprintf(stderr, "error: %s\n", e.what());
       return 1;
     }
-    isotet::Vec3 lo = s.surface.points.front(), hi = lo;
-    for (const auto& p : s.surface.points)
-      for (int k = 0; k < 3; ++k)
-      {
-        lo[k] = std::min(lo[k], p[k]);
-        hi[k] = std::max(hi[k], p[k]);
-      }
-    s.diagonal = isotet::distance(lo, hi);
+    s.diagonal = isotet::bench::boundingDiagonal(s.surface.points);
     s.size = sizeFraction * s.diagonal;
     s.approximation = approxFraction * s.diagonal;
     s.ratio = ratio;

@@ -163,18 +163,8 @@ int main(int argc, char** argv)
     if (!surfacePath.empty())
     {
       const isotet::SurfaceInput s = isotet::readSurfaceFile(surfacePath);
-      std::vector<std::array<int, 3>> faces;
-      for (const auto& f : s.faces)
-        faces.push_back({f[0], f[1], f[2]});
-      input = isotet::bench::cgalTriangles(s.points, faces);
-      isotet::Vec3 lo = s.points.front(), hi = lo;
-      for (const auto& p : s.points)
-        for (int k = 0; k < 3; ++k)
-        {
-          lo[k] = std::min(lo[k], p[k]);
-          hi[k] = std::max(hi[k], p[k]);
-        }
-      diagonal = isotet::distance(lo, hi);
+      input = isotet::bench::inputTriangles(s);
+      diagonal = isotet::bench::boundingDiagonal(s.points);
     }
     const isotet::bench::QualityFigures q = isotet::bench::measureQuality(m, input, diagonal, size);
     std::printf("vertices %ld tets %ld inverted %ld min_dihedral %.2f max_dihedral %.2f lt10 %ld lt15 %ld "

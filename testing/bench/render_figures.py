@@ -205,6 +205,18 @@ def color_entry(series, rgb):
     return [series] + ["%g" % c for c in rgb]
 
 
+def show_series(source, view, x_array, y_array, label, index):
+    """Shows one table column against another in a chart view as the index-th
+    series: its legend label and its colour from SERIES_COLORS."""
+    rep = pv.Show(source, view)
+    rep.XArrayName = x_array
+    rep.UseIndexForXAxis = 0  # defaults to 1 for tables
+    rep.SeriesVisibility = [y_array]
+    rep.SeriesLabel = [y_array, label]
+    rep.SeriesColor = color_entry(y_array, SERIES_COLORS[index % len(SERIES_COLORS)])
+    return rep
+
+
 # ---------------------------------------------------------------------------
 # histogram
 
@@ -254,13 +266,7 @@ def render_histogram(out_png, meshes):
         peak = max(peak, rows.GetArrayInformation("bin_values")
                    .GetComponentRange(0)[1])
 
-        rep = pv.Show(hist, view)
-        rep.XArrayName = "bin_extents"
-        rep.UseIndexForXAxis = 0  # defaults to 1 for tables
-        rep.SeriesVisibility = ["bin_values"]
-        rep.SeriesLabel = ["bin_values", label]
-        rep.SeriesColor = color_entry(
-            "bin_values", SERIES_COLORS[index % len(SERIES_COLORS)])
+        show_series(hist, view, "bin_extents", "bin_values", label, index)
 
     # A bar chart view can also hold line representations; a two-point
     # vertical line is the simplest way to mark the threshold angle.
@@ -523,13 +529,7 @@ def render_scaling(out_png, csv_path):
         points.sort()
         source = table_source({"tets": [t for t, _ in points],
                                "seconds": [s for _, s in points]})
-        rep = pv.Show(source, view)
-        rep.XArrayName = "tets"
-        rep.UseIndexForXAxis = 0  # defaults to 1 for tables
-        rep.SeriesVisibility = ["seconds"]
-        rep.SeriesLabel = ["seconds", tool]
-        rep.SeriesColor = color_entry(
-            "seconds", SERIES_COLORS[index % len(SERIES_COLORS)])
+        rep = show_series(source, view, "tets", "seconds", tool, index)
         rep.SeriesLineThickness = ["seconds", "3"]
         rep.SeriesMarkerStyle = [
             "seconds", str(MARKER_STYLES[index % len(MARKER_STYLES)])]
