@@ -496,6 +496,10 @@ void PrintMeshSummary(vtkUnstructuredGrid* mesh, double seconds, bool perturbati
   if (perturbed)
     std::printf(", slivers left %d", FieldInt(f, "SliversLeft"));
   std::printf("\n");
+  std::printf("refinement: rounds %d, seconds in update %.2f, bad elements %.2f, independent set %.2f, "
+              "insertion %.2f\n",
+    FieldInt(f, "Rounds"), FieldNumber(f, "SecondsUpdate"), FieldNumber(f, "SecondsBadElements"),
+    FieldNumber(f, "SecondsIndependentSet"), FieldNumber(f, "SecondsInsertion"));
   if (optimized)
   {
     std::printf("optimization: passes %d, moved %lld, locked %.2f, seconds %.2f\n",

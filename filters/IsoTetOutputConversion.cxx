@@ -126,6 +126,10 @@ void AddRunStatistics(const isotet::MeshStatistics& stats, vtkFieldData* fields)
   AddFieldValue(fields, "SecondsRefinement", stats.secondsRefinement);
   AddFieldValue(fields, "SecondsOptimization", stats.secondsOptimization);
   AddFieldValue(fields, "SecondsPerturbation", stats.secondsPerturbation);
+  AddFieldValue(fields, "SecondsUpdate", stats.secondsUpdate);
+  AddFieldValue(fields, "SecondsBadElements", stats.secondsBadElements);
+  AddFieldValue(fields, "SecondsIndependentSet", stats.secondsIndependentSet);
+  AddFieldValue(fields, "SecondsInsertion", stats.secondsInsertion);
   AddFieldValue(fields, "HitVertexLimit", stats.hitVertexLimit ? 1 : 0);
   AddFieldValue(fields, "HitRoundLimit", stats.hitRoundLimit ? 1 : 0);
   AddFieldValue(fields, "Aborted", stats.aborted ? 1 : 0);

@@ -22,10 +22,47 @@ bool SteinerPlacement::conflicts(const Point& p, CellHandle hint, std::vector<Ce
   const CellHandle c = tr.locate(p, type, li, lj, hint);
   if (type == Delaunay::VERTEX)
     return false;
+  return conflictsFrom(p, c, cells);
+}
+
+bool SteinerPlacement::conflictsFrom(const Point& p, CellHandle start, std::vector<CellHandle>& cells) const
+{
   cells.clear();
   std::vector<Facet> boundary;
-  tr.find_conflicts(p, c, std::back_inserter(boundary), std::back_inserter(cells));
+  Rdt.triangulation().find_conflicts(p, start, std::back_inserter(boundary), std::back_inserter(cells));
   return !cells.empty();
+}
+
+bool SteinerPlacement::claimedInConflict(const Point& p, CellHandle start, unsigned claimed) const
+{
+  const Delaunay& tr = Rdt.triangulation();
+  if (++Walk == 0) // wrapped: forget every old stamp so none is mistaken for this walk's
+  {
+    for (auto c = tr.all_cells_begin(); c != tr.all_cells_end(); ++c)
+      c->info().walkStamp = 0;
+    Walk = 1;
+  }
+  // find_conflicts takes the located cell unconditionally, then every neighbour whose
+  // circumsphere (symbolically perturbed) strictly contains p.
+  WalkStack.assign(1, start);
+  start->info().walkStamp = Walk;
+  while (!WalkStack.empty())
+  {
+    const CellHandle c = WalkStack.back();
+    WalkStack.pop_back();
+    if (c->info().regionStamp == claimed)
+      return true;
+    for (int i = 0; i < 4; ++i)
+    {
+      const CellHandle n = c->neighbor(i);
+      if (n->info().walkStamp == Walk)
+        continue;
+      n->info().walkStamp = Walk;
+      if (tr.side_of_sphere(n, p, true) == CGAL::ON_BOUNDED_SIDE)
+        WalkStack.push_back(n);
+    }
+  }
+  return false;
 }
 
 const FacetRecord* SteinerPlacement::encroachedFacet(const Point& p, const std::vector<CellHandle>& cells,
@@ -91,12 +128,18 @@ bool SteinerPlacement::clearOfVertices(const SteinerCandidate& c, const std::vec
 bool SteinerPlacement::place(SteinerCandidate& c, std::vector<CellHandle>& region, unsigned claimed) const
 {
   std::vector<CellHandle> cells;
-  if (!conflicts(c.point, c.hint, cells))
-    return false;
-  if (claimed != 0)
-    for (CellHandle cell : cells)
-      if (cell->info().regionStamp == claimed)
-        return false;
+  {
+    const Delaunay& tr = Rdt.triangulation();
+    Delaunay::Locate_type type;
+    int li, lj;
+    const CellHandle start = tr.locate(c.point, type, li, lj, c.hint);
+    if (type == Delaunay::VERTEX)
+      return false;
+    if (claimed != 0 && claimedInConflict(c.point, start, claimed))
+      return false;
+    if (!conflictsFrom(c.point, start, cells))
+      return false;
+  }
   if (c.kind == VertexKind::Interior)
   {
     CellHandle on;
@@ -233,7 +276,8 @@ std::vector<SteinerInsertion> IndependentSetBuilder::build(const BadElements& ba
 
 // ---------------------------------------------------------------- batch insertion
 
-BatchCounts insertBatch(Delaunay& tr, const std::vector<SteinerInsertion>& batch, int& nextId)
+BatchCounts insertBatch(Delaunay& tr, const std::vector<SteinerInsertion>& batch, int& nextId,
+                        std::vector<VertexHandle>* inserted)
 {
   std::vector<std::pair<Point, int>> order;
   order.reserve(batch.size());
@@ -254,6 +298,8 @@ BatchCounts insertBatch(Delaunay& tr, const std::vector<SteinerInsertion>& batch
     v->info().kind = batch[i].kind;
     v->info().index = batch[i].index;
     v->info().id = nextId++;
+    if (inserted)
+      inserted->push_back(v);
     switch (batch[i].kind)
     {
     case VertexKind::Crease: ++counts.crease; break;
@@ -261,6 +307,18 @@ BatchCounts insertBatch(Delaunay& tr, const std::vector<SteinerInsertion>& batch
     default: ++counts.interior; break;
     }
   }
+  return counts;
+}
+
+BatchCounts insertBatch(RestrictedDelaunay& rdt, const std::vector<SteinerInsertion>& batch, int& nextId,
+                        std::vector<VertexHandle>* inserted)
+{
+  std::vector<VertexHandle> fresh;
+  const BatchCounts counts = insertBatch(rdt.triangulation(), batch, nextId, &fresh);
+  for (VertexHandle v : fresh)
+    rdt.noteInserted(v);
+  if (inserted)
+    inserted->insert(inserted->end(), fresh.begin(), fresh.end());
   return counts;
 }
 

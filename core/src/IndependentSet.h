@@ -42,6 +42,12 @@ public:
 
 private:
   bool conflicts(const Point& p, CellHandle hint, std::vector<CellHandle>& cells) const;
+  /// The conflict region of p, from the cell that contains it, holds a cell stamped
+  /// `claimed`. Walks the region as CGAL's find_conflicts does (same start, same
+  /// predicate, so the same cells) but stops at the first claimed cell: most candidates
+  /// of a batch's end are refused here, without building their region.
+  bool claimedInConflict(const Point& p, CellHandle start, unsigned claimed) const;
+  bool conflictsFrom(const Point& p, CellHandle start, std::vector<CellHandle>& cells) const;
   const FacetRecord* encroachedFacet(const Point& p, const std::vector<CellHandle>& cells, CellHandle& on,
                                      int& index) const;
   /// A Steiner point on its primitive's dual is the centre of an empty ball through the
@@ -52,6 +58,8 @@ private:
   const EdgeRecord* encroachedEdge(const Point& p, const std::vector<CellHandle>& cells) const;
 
   const RestrictedDelaunay& Rdt;
+  mutable unsigned Walk = 0;                 ///< stamp of the current claimedInConflict walk
+  mutable std::vector<CellHandle> WalkStack; ///< reused between walks
 };
 
 /// Algorithm 2: bad crease edges then bad facets, worst first, each taken when its
@@ -91,6 +99,11 @@ struct BatchCounts
   int crease = 0, surface = 0, interior = 0;
   int total() const { return crease + surface + interior; }
 };
-BatchCounts insertBatch(Delaunay& tr, const std::vector<SteinerInsertion>& batch, int& nextId);
+BatchCounts insertBatch(Delaunay& tr, const std::vector<SteinerInsertion>& batch, int& nextId,
+                        std::vector<VertexHandle>* inserted = nullptr);
+/// The same, noting each new vertex in `rdt` so that its next update() visits their
+/// stars only; the new vertices, in insertion order, go to `inserted` if given.
+BatchCounts insertBatch(RestrictedDelaunay& rdt, const std::vector<SteinerInsertion>& batch, int& nextId,
+                        std::vector<VertexHandle>* inserted = nullptr);
 
 } // namespace isotet::detail

@@ -103,8 +103,16 @@ public:
     size_t mostBad = 0;
     while (true)
     {
+      auto lap = Clock::now();
+      auto time = [&lap](double& seconds) {
+        const auto now = Clock::now();
+        seconds += std::chrono::duration<double>(now - lap).count();
+        lap = now;
+      };
       Rdt.update();
+      time(Stats.secondsUpdate);
       const BadElements bad = findBadElements(Rdt, criteria, Membership);
+      time(Stats.secondsBadElements);
       Stats.remainingBadElements = static_cast<int>(bad.count());
       if (bad.empty())
         return Stop::Converged;
@@ -117,8 +125,10 @@ public:
         return Stop::RoundLimit;
 
       const auto batch = Builder.build(bad, static_cast<size_t>(Options.maxVertices - meshVertices));
-      const int firstNew = NextId;
-      const BatchCounts inserted = insertBatch(Tr, batch, NextId);
+      time(Stats.secondsIndependentSet);
+      std::vector<VertexHandle> newVertices;
+      const BatchCounts inserted = insertBatch(Rdt, batch, NextId, &newVertices);
+      time(Stats.secondsInsertion);
       if (inserted.total() == 0)
         return Stop::Stalled;
       Stats.insertedOnCreases += inserted.crease;
@@ -126,7 +136,9 @@ public:
       Stats.insertedInVolume += inserted.interior;
       ++Stats.rounds;
       Rdt.update();
-      unlockAroundNewVertices(firstNew);
+      time(Stats.secondsUpdate);
+      for (VertexHandle v : newVertices)
+        Optimizer.unlockAround(v);
       optimize(criteria, passes, 0.0);
 
       mostBad = std::max(mostBad, bad.count());
@@ -165,13 +177,6 @@ public:
   void updateSizing(const ResolvedCriteria& criteria) { Sizing.update(Tr, criteria); }
 
 private:
-  void unlockAroundNewVertices(int firstNew)
-  {
-    for (auto v = Tr.finite_vertices_begin(); v != Tr.finite_vertices_end(); ++v)
-      if (v->info().id >= firstNew)
-        Optimizer.unlockAround(v);
-  }
-
   Delaunay& Tr;
   RestrictedDelaunay& Rdt;
   const PscMembership& Membership;

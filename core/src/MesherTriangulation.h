@@ -51,6 +51,7 @@ struct CellInfo
   Point circumcenter; ///< cached, as the refinement and later the optimizer ask often
   std::array<FacetRecord, 4> facets;
   unsigned regionStamp = 0; ///< independent-set construction: which batch claimed this cell
+  unsigned walkStamp = 0;   ///< conflict walks: which walk visited this cell
 };
 
 /// Vertex and cell bases carrying the infos above and a time stamp. With time stamps,

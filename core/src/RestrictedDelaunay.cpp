@@ -237,10 +237,38 @@ std::map<EdgeKey, EdgeRecord>::iterator RestrictedDelaunay::forget(std::map<Edge
 void RestrictedDelaunay::update()
 {
   std::vector<CellHandle> fresh;
-  for (auto c = Tr.all_cells_begin(); c != Tr.all_cells_end(); ++c)
-    if (!c->info().valid)
-      fresh.push_back(c);
+  if (KnownVertices > 0 && Tr.number_of_vertices() == KnownVertices + NotedInsertions)
+    fresh = pendingCells();
+  else
+    for (auto c = Tr.all_cells_begin(); c != Tr.all_cells_end(); ++c)
+      if (!c->info().valid)
+        fresh.push_back(c);
+  Pending.clear();
+  NotedInsertions = 0;
+  KnownVertices = Tr.number_of_vertices();
   recompute(fresh);
+}
+
+std::vector<CellHandle> RestrictedDelaunay::pendingCells() const
+{
+  const auto& container = Tr.tds().cells();
+  std::vector<std::pair<size_t, CellHandle>> found;
+  std::vector<CellHandle> star;
+  for (VertexHandle v : Pending)
+  {
+    star.clear();
+    Tr.incident_cells(v, std::back_inserter(star));
+    for (CellHandle c : star)
+      if (!c->info().valid)
+        found.emplace_back(container.index(c), c);
+  }
+  std::sort(found.begin(), found.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::vector<CellHandle> cells;
+  cells.reserve(found.size());
+  for (size_t k = 0; k < found.size(); ++k)
+    if (k == 0 || found[k].first != found[k - 1].first)
+      cells.push_back(found[k].second);
+  return cells;
 }
 
 void RestrictedDelaunay::recompute(const std::vector<CellHandle>& fresh)
@@ -391,6 +419,7 @@ void RestrictedDelaunay::invalidateStar(VertexHandle v)
   Tr.incident_cells(v, std::back_inserter(star));
   for (CellHandle c : star)
     c->info().valid = false;
+  Pending.push_back(v);
 }
 
 std::vector<Facet> RestrictedDelaunay::restrictedFacets() const

@@ -41,7 +41,16 @@ public:
 
   /// Recomputes the state of every cell created since the last call, of the facets of
   /// those cells and of the crease edges they contain; forgets edges that disappeared.
+  /// The cells are found from the vertices noted since (noteInserted, invalidateStar):
+  /// a cell an insertion created is incident to the vertex inserted. When vertices were
+  /// inserted without a note (the vertex count says so), all cells are scanned instead.
   void update();
+  /// Records a vertex just inserted, so the next update() visits its star only.
+  void noteInserted(VertexHandle v)
+  {
+    Pending.push_back(v);
+    ++NotedInsertions;
+  }
 
   /// Moves a vertex (optimization, perturbation) and brings the restricted state of
   /// everything the move touched up to date at once, so nothing cached goes stale:
@@ -92,6 +101,9 @@ public:
   double surfaceDistance(VertexHandle v) const;
 
 private:
+  /// The invalid cells of the pending vertices' stars, in the order of a scan of all
+  /// cells (the container's), so that update() computes exactly what a scan would.
+  std::vector<CellHandle> pendingCells() const;
   /// The body of update() for a known list of new or invalidated cells (all alive).
   void recompute(const std::vector<CellHandle>& fresh);
   void computeCell(CellHandle c);
@@ -110,6 +122,9 @@ private:
   unsigned Epoch = 0;
   long InPlaceMoves = 0;
   std::map<EdgeKey, EdgeRecord> Edges;
+  std::vector<VertexHandle> Pending; ///< inserted or invalidated since the last update()
+  size_t NotedInsertions = 0;        ///< insertions among them
+  size_t KnownVertices = 0;          ///< vertex count at the last update(); 0: never updated
 };
 
 } // namespace isotet::detail

@@ -100,6 +100,13 @@ struct MeshStatistics
   double secondsRefinement = 0;
   double secondsOptimization = 0;
   double secondsPerturbation = 0;
+  /// Where the refinement loop's time goes (all its phases, relaxed one included): the
+  /// restricted Delaunay update, finding bad elements, building the independent set,
+  /// inserting it. Optimization inside the loop is in secondsOptimization.
+  double secondsUpdate = 0;
+  double secondsBadElements = 0;
+  double secondsIndependentSet = 0;
+  double secondsInsertion = 0;
   bool hitVertexLimit = false;
   bool hitRoundLimit = false;
   bool aborted = false;
