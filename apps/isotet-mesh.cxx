@@ -51,7 +51,7 @@ const char* const Usage =
   "         [--sizing-gradation K] [--perturb|--no-perturb] [--sliver-bound DEG]\n"
   "         [--max-perturbation-rounds N] [--topology] [--manifold] [--seed N]\n"
   "         [--max-vertices N] [--analyze-only] [--estimate-only] [--features OUT.vtp]\n"
-  "         [--quiet]\n"
+  "         [--quiet] [--threads N]\n"
   "         [--sizing-field FIELD --sizing-array NAME [--approx-array NAME]]\n"
   "         [--no-timings]\n"
   "Refinement is interleaved with --optimizer (Natural ODT by default), --opt-iterations\n"
@@ -64,7 +64,7 @@ const char* const Usage =
   "--quiet. Lengths are absolute, in the input's units (defaults: 5% and 0.2% of the\n"
   "bounding-box diagonal).\n"
   "--no-timings leaves the Seconds* arrays out of OUTPUT, which is then bit-identical\n"
-  "for the same input, options and seed.\n"
+  "for the same input, options and seed, whatever --threads (default 0: every core).\n"
   "INPUT: .off .stl .obj .ply .vtp .vtk (polygonal surface; lines tag sharp edges)\n"
   "FIELD: any VTK dataset (.vti .vtu .vtp .vts .vtr .vtk) whose point or cell arrays give\n"
   "       the local maximum edge length (--sizing-array) and approximation error\n";
@@ -124,6 +124,7 @@ struct Arguments
   bool topology = false;
   bool manifold = false;
   int seed = 0;
+  int threads = 0;
   int maxVertices = 1000000;
   bool analyzeOnly = false;
   bool estimateOnly = false;
@@ -266,6 +267,8 @@ Arguments ParseArguments(int argc, char* argv[])
       args.manifold = true;
     else if (word == "--seed")
       args.seed = ParseInteger(word, value());
+    else if (word == "--threads")
+      args.threads = ParseInteger(word, value());
     else if (word == "--max-vertices")
       args.maxVertices = ParseInteger(word, value());
     else if (word == "--analyze-only")
@@ -657,6 +660,7 @@ int Run(int argc, char* argv[])
   mesher->SetPreserveTopology(args.topology);
   mesher->SetManifoldBoundary(args.manifold);
   mesher->SetSeed(args.seed);
+  mesher->SetThreads(args.threads);
   mesher->SetMaxVertices(args.maxVertices);
   mesher->SetGenerateMesh(!args.analyzeOnly && !args.estimateOnly);
   if (!args.sizingField.empty())

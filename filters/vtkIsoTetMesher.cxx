@@ -134,6 +134,7 @@ vtkIsoTetMesher::vtkIsoTetMesher()
   this->MaxVertices = defaults.maxVertices;
   this->MaxRounds = defaults.maxRounds;
   this->Seed = static_cast<int>(defaults.seed);
+  this->Threads = defaults.threads;
   this->Optimizer = FromCoreOptimizer(defaults.optimizer);
   this->OptimizationIterations = defaults.optimizationIterations;
   this->FinalOptimizationIterations = defaults.finalOptimizationIterations;
@@ -281,6 +282,7 @@ isotet::MeshOptions vtkIsoTetMesher::MakeMeshOptions() const
   options.maxVertices = this->MaxVertices;
   options.maxRounds = this->MaxRounds;
   options.seed = static_cast<unsigned>(this->Seed);
+  options.threads = this->Threads;
   return options;
 }
 
@@ -426,6 +428,7 @@ void vtkIsoTetMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxVertices: " << this->MaxVertices << "\n";
   os << indent << "MaxRounds: " << this->MaxRounds << "\n";
   os << indent << "Seed: " << this->Seed << "\n";
+  os << indent << "Threads: " << this->Threads << "\n";
   os << indent << "Optimizer: " << OptimizerName(this->Optimizer) << "\n";
   os << indent << "OptimizationIterations: " << this->OptimizationIterations << "\n";
   os << indent << "FinalOptimizationIterations: " << this->FinalOptimizationIterations << "\n";

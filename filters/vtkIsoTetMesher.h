@@ -136,6 +136,15 @@ public:
   vtkGetMacro(Seed, int);
   ///@}
 
+  ///@{
+  /**
+   * Threads for the restricted Delaunay updates; 0 (the default) uses every core. The
+   * mesh for a given seed does not depend on it.
+   */
+  vtkSetClampMacro(Threads, int, 0, 1024);
+  vtkGetMacro(Threads, int);
+  ///@}
+
   // The defaults of the optimization and perturbation properties, and of MaxVertices,
   // MaxRounds and Seed, are those of a default-constructed isotet::MeshOptions.
 
@@ -261,6 +270,7 @@ protected:
   int MaxVertices;
   int MaxRounds;
   int Seed;
+  int Threads;
   int Optimizer;
   int OptimizationIterations;
   int FinalOptimizationIterations;

@@ -316,6 +316,15 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="Threads" command="SetThreads" number_of_elements="1"
+        default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1024" />
+        <Documentation>
+          Threads for the restricted Delaunay updates (the oracle work after each batch);
+          0 uses every core. The mesh for a given seed is the same whatever the count.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="GenerateMesh" label="Generate Mesh"
         command="SetGenerateMesh" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool" />
@@ -364,6 +373,7 @@
         <Property name="MaxVertices" />
         <Property name="MaxRounds" />
         <Property name="Seed" />
+        <Property name="Threads" />
       </PropertyGroup>
 
       <Hints>

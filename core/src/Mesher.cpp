@@ -423,6 +423,7 @@ TetMesh meshInCanonicalFrame(const InputComplex& complex, const Criteria& criter
   seedTriangulation(tr, complex, nextId);
   stats.initialVertices = static_cast<int>(tr.number_of_vertices()) - 8;
   RestrictedDelaunay rdt(tr, oracle, complex);
+  rdt.setThreads(options.threads);
   RefinementLoop loop(tr, rdt, membership, options, target, monitor, stats, nextId);
   const int passes = options.optimizationIterations;
   auto optimizerSeconds = [&] { return stats.secondsOptimization; };

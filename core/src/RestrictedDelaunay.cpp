@@ -271,17 +271,64 @@ std::vector<CellHandle> RestrictedDelaunay::pendingCells() const
   return cells;
 }
 
+void RestrictedDelaunay::setThreads(int threads)
+{
+  if (threads != Pool.threads() || threads <= 0)
+    Pool = WorkerPool(threads);
+}
+
+void RestrictedDelaunay::cacheVertexDistances(const std::vector<CellHandle>& fresh, bool creases)
+{
+  // The parallel loops below read these caches; filling them first (each vertex once)
+  // keeps the loops free of writes to shared vertices.
+  // A facet's test reads the vertices of the cells on both its sides.
+  std::vector<VertexHandle> vertices;
+  auto add = [&](CellHandle c) {
+    for (int i = 0; i < 4; ++i)
+    {
+      const VertexHandle v = c->vertex(i);
+      if (Tr.is_infinite(v))
+        continue;
+      const VertexInfo& info = v->info();
+      if ((info.kind == VertexKind::Interior && info.surfaceDistance < 0) || (creases && info.creaseDistance < 0))
+        vertices.push_back(v);
+    }
+  };
+  for (CellHandle c : fresh)
+  {
+    add(c);
+    for (int i = 0; i < 4; ++i)
+      add(c->neighbor(i));
+  }
+  std::sort(vertices.begin(), vertices.end(), [](VertexHandle a, VertexHandle b) { return a->info().id < b->info().id; });
+  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+  Pool.forEach(vertices.size(), [&](size_t k) {
+    surfaceDistance(vertices[k]);
+    if (creases)
+      creaseDistance(vertices[k]);
+  });
+}
+
 void RestrictedDelaunay::recompute(const std::vector<CellHandle>& fresh)
 {
   if (fresh.empty())
     return;
   ++Epoch;
-  for (CellHandle c : fresh)
-    computeCell(c);
+  Pool.forEach(fresh.size(), [&](size_t k) { computeCell(fresh[k]); });
+  // Each facet once, from the first fresh cell that has it (as a serial loop would).
+  std::vector<Facet> facets;
   for (CellHandle c : fresh)
     for (int i = 0; i < 4; ++i)
       if (c->info().facets[i].epoch != Epoch)
-        computeFacet(c, i);
+      {
+        c->info().facets[i].epoch = Epoch;
+        c->neighbor(i)->info().facets[c->neighbor(i)->index(c)].epoch = Epoch;
+        facets.emplace_back(c, i);
+      }
+  // A cell has 4 facets and 6 edges: no loop below runs in parallel unless this one could.
+  if (Pool.parallel(6 * fresh.size()))
+    cacheVertexDistances(fresh, DistanceToCreases.hasCreases());
+  Pool.forEach(facets.size(), [&](size_t k) { computeFacet(facets[k].first, facets[k].second); });
   resolveSubdomains(fresh);
   restrictSeparatingFacets(fresh);
   if (!DistanceToCreases.hasCreases())
@@ -330,15 +377,18 @@ void RestrictedDelaunay::recompute(const std::vector<CellHandle>& fresh)
   for (const EdgeKey& key : gone)
     forget(Edges.find(key));
 
-  for (const auto& [key, edge] : dirty)
+  std::vector<EdgeRecord> records(dirty.size());
+  std::vector<char> restricted(dirty.size(), 0);
+  Pool.forEach(dirty.size(), [&](size_t k) { restricted[k] = dualCreaseHit(dirty[k].second, records[k]); });
+  for (size_t k = 0; k < dirty.size(); ++k)
   {
-    EdgeRecord r;
-    if (dualCreaseHit(edge, r))
+    const EdgeKey& key = dirty[k].first;
+    if (restricted[k])
     {
-      if (Edges.emplace(key, r).second)
-        countIncident(r, +1);
+      if (Edges.emplace(key, records[k]).second)
+        countIncident(records[k], +1);
       else
-        Edges[key] = r;
+        Edges[key] = records[k];
     }
     else
       forget(Edges.find(key));

@@ -6,6 +6,7 @@
 
 #include "CreaseDistance.h"
 #include "MesherTriangulation.h"
+#include "WorkerPool.h"
 
 #include <map>
 #include <utility>
@@ -70,6 +71,11 @@ public:
   /// the vertex's caches; for a caller that changed v's point itself.
   void invalidateStar(VertexHandle v);
 
+  /// Threads for the per-cell, per-facet and per-edge oracle work of an update (<= 0:
+  /// all cores). The state computed is the same whatever the count.
+  void setThreads(int threads);
+  int threads() const { return Pool.threads(); }
+
   Delaunay& triangulation() { return Tr; }
   const Delaunay& triangulation() const { return Tr; }
   const SurfaceOracle& oracle() const { return Oracle; }
@@ -104,6 +110,8 @@ private:
   /// The invalid cells of the pending vertices' stars, in the order of a scan of all
   /// cells (the container's), so that update() computes exactly what a scan would.
   std::vector<CellHandle> pendingCells() const;
+  /// Fills the surface (and crease) distance caches of the cells' vertices.
+  void cacheVertexDistances(const std::vector<CellHandle>& fresh, bool creases);
   /// The body of update() for a known list of new or invalidated cells (all alive).
   void recompute(const std::vector<CellHandle>& fresh);
   void computeCell(CellHandle c);
@@ -125,6 +133,7 @@ private:
   std::vector<VertexHandle> Pending; ///< inserted or invalidated since the last update()
   size_t NotedInsertions = 0;        ///< insertions among them
   size_t KnownVertices = 0;          ///< vertex count at the last update(); 0: never updated
+  WorkerPool Pool;                   ///< one thread until setThreads
 };
 
 } // namespace isotet::detail

@@ -52,6 +52,9 @@ struct MeshOptions
   int maxVertices = 1000000; ///< refinement stops, with a warning, when reached
   int maxRounds = 10000;     ///< refinement batches, likewise
   unsigned seed = 0;         ///< multiple-choice selection and perturbation randomness
+  /// Threads for the restricted Delaunay updates (<= 0: all cores). The mesh for a given
+  /// seed is the same whatever the count.
+  int threads = 0;
 };
 
 /// What a run will cost, estimated before it starts from the input and the criteria

@@ -1,0 +1,33 @@
+// Data-parallel loops for the restricted Delaunay update (paper 2.4's per-element
+// oracle work). Each index writes only its own result, so a loop's outcome does not
+// depend on how many threads ran it: meshes are the same with 1 thread or many.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <memory>
+
+namespace isotet::detail {
+
+class WorkerPool
+{
+public:
+  /// `threads` <= 0: every core.
+  explicit WorkerPool(int threads = 1);
+  ~WorkerPool();
+  WorkerPool(WorkerPool&&) noexcept;
+  WorkerPool& operator=(WorkerPool&&) noexcept;
+  int threads() const { return Threads; }
+
+  /// f(i) for i in [0, n); in parallel when there is enough work to pay for it.
+  void forEach(std::size_t n, const std::function<void(std::size_t)>& f) const;
+  /// Whether forEach(n, ...) would use more than one thread.
+  bool parallel(std::size_t n) const;
+
+private:
+  struct Arena;
+  int Threads = 1;
+  std::unique_ptr<Arena> Impl; ///< TBB's, kept out of the header (tests include it)
+};
+
+} // namespace isotet::detail
