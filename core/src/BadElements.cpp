@@ -87,10 +87,12 @@ bool linkIsOneCycle(const std::vector<std::array<int, 2>>& linkEdges)
 class BadElementFinder
 {
 public:
-  BadElementFinder(const RestrictedDelaunay& rdt, const ResolvedCriteria& criteria, const PscMembership& membership)
+  BadElementFinder(const RestrictedDelaunay& rdt, const ResolvedCriteria& criteria, const PscMembership& membership,
+                   unsigned cacheToken)
     : Rdt(rdt)
     , Criteria(criteria)
     , Membership(membership)
+    , Token(cacheToken)
   {
   }
 
@@ -151,10 +153,25 @@ private:
   {
     for (const Facet& f : Rdt.restrictedFacets())
     {
-      const FacetRecord& r = RestrictedDelaunay::facet(f.first, f.second);
+      FacetRecord& r = f.first->info().facets[f.second];
       const auto v = facetVertices(f.first, f.second);
       double error = 0;
-      double s = facetBadness(f.first, f.second, Criteria, &error);
+      double s = 0;
+      if (Token != 0 && r.badnessToken == Token)
+      {
+        s = r.badness;
+        error = r.error;
+      }
+      else
+      {
+        s = facetBadness(f.first, f.second, Criteria, &error);
+        if (Token != 0)
+        {
+          r.badnessToken = Token;
+          r.badness = s;
+          r.error = error;
+        }
+      }
       Facets.push_back({f, v, error});
       if (Criteria.preserveTopology &&
           !PscMembership::shareValue({&patchesOf(Membership, v[0]), &patchesOf(Membership, v[1]), &patchesOf(Membership, v[2])}))
@@ -242,7 +259,19 @@ private:
     {
       if (!RestrictedDelaunay::isRestrictedTet(c))
         continue;
-      const double s = tetBadness(c, Criteria);
+      CellInfo& info = c->info();
+      double s = 0;
+      if (Token != 0 && info.badnessToken == Token)
+        s = info.badness;
+      else
+      {
+        s = tetBadness(c, Criteria);
+        if (Token != 0)
+        {
+          info.badness = s;
+          info.badnessToken = Token;
+        }
+      }
       if (s > 1)
         Result.tets.push_back({c, s});
     }
@@ -251,6 +280,7 @@ private:
   const RestrictedDelaunay& Rdt;
   const ResolvedCriteria& Criteria;
   const PscMembership& Membership;
+  const unsigned Token;
   std::vector<FacetView> Facets;
   BadElements Result;
   int Order = 0;
@@ -288,9 +318,9 @@ double facetBadness(const CellHandle& c, int i, const ResolvedCriteria& criteria
 }
 
 BadElements findBadElements(const RestrictedDelaunay& rdt, const ResolvedCriteria& criteria,
-                            const PscMembership& membership)
+                            const PscMembership& membership, unsigned cacheToken)
 {
-  return BadElementFinder(rdt, criteria, membership).run();
+  return BadElementFinder(rdt, criteria, membership, cacheToken).run();
 }
 
 } // namespace isotet::detail

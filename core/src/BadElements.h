@@ -50,8 +50,12 @@ struct BadElements
 };
 
 /// Scans the restricted triangulation (RestrictedDelaunay::update() must be current).
+/// A non-zero `cacheToken` names the criteria: the geometric badness of each restricted
+/// tet and facet is then computed once, stored with it, and reused by later scans with
+/// the same token until the element is recomputed. The caller keeps one token per
+/// criteria (0: compute everything afresh, cache untouched).
 BadElements findBadElements(const RestrictedDelaunay& rdt, const ResolvedCriteria& criteria,
-                            const PscMembership& membership);
+                            const PscMembership& membership, unsigned cacheToken = 0);
 
 /// Geometric badness of a restricted tet (size, shape); <= 1 when it meets the criteria.
 double tetBadness(const CellHandle& c, const ResolvedCriteria& criteria);

@@ -101,6 +101,7 @@ public:
   Stop refine(const ResolvedCriteria& criteria, int passes, const std::string& phase, double from, double to)
   {
     size_t mostBad = 0;
+    const unsigned token = ++CriteriaToken; // this call's criteria: cached badness is for them
     while (true)
     {
       auto lap = Clock::now();
@@ -111,7 +112,7 @@ public:
       };
       Rdt.update();
       time(Stats.secondsUpdate);
-      const BadElements bad = findBadElements(Rdt, criteria, Membership);
+      const BadElements bad = findBadElements(Rdt, criteria, Membership, token);
       time(Stats.secondsBadElements);
       Stats.remainingBadElements = static_cast<int>(bad.count());
       if (bad.empty())
@@ -185,6 +186,7 @@ private:
   MeshStatistics& Stats;
   int& NextId;
   std::mt19937 Random;
+  unsigned CriteriaToken = 0;
   IndependentSetBuilder Builder;
   SizingField Sizing;
   MeshOptimizer Optimizer;

@@ -40,6 +40,10 @@ struct FacetRecord
   bool restricted = false; ///< the dual Voronoi edge meets the surface
   int patch = -1;          ///< patch of the chosen surface point
   Point surfacePoint;      ///< farthest intersection from the facet's circumcenter
+  /// Badness and approximation error under the criteria of `badnessToken` (0: none yet),
+  /// cached by the refinement loop on the side restrictedFacets() reports.
+  unsigned badnessToken = 0;
+  double badness = 0, error = 0;
 };
 
 /// Cached restricted state of a cell. A freshly created cell has valid == false: CGAL
@@ -52,6 +56,8 @@ struct CellInfo
   std::array<FacetRecord, 4> facets;
   unsigned regionStamp = 0; ///< independent-set construction: which batch claimed this cell
   unsigned walkStamp = 0;   ///< conflict walks: which walk visited this cell
+  unsigned badnessToken = 0; ///< criteria the cached tet badness is for (0: none); reset on recompute
+  double badness = 0;
 };
 
 /// Vertex and cell bases carrying the infos above and a time stamp. With time stamps,

@@ -49,6 +49,7 @@ void RestrictedDelaunay::computeCell(CellHandle c)
 {
   CellInfo& info = c->info();
   info.valid = true;
+  info.badnessToken = 0;
   if (Tr.is_infinite(c))
   {
     info.subdomain = 0;
@@ -122,6 +123,7 @@ void RestrictedDelaunay::restrictSeparatingFacets(const std::vector<CellHandle>&
       r.restricted = true;
       r.surfacePoint = toPoint(cp.point);
       r.patch = cp.feature;
+      r.badnessToken = 0;
       n->info().facets[n->index(c)] = r;
     }
 }
@@ -474,10 +476,16 @@ void RestrictedDelaunay::invalidateStar(VertexHandle v)
 
 std::vector<Facet> RestrictedDelaunay::restrictedFacets() const
 {
+  // CGAL's facet iterator, without its finiteness test (a restricted facet is finite):
+  // cells in container order, a facet reported from the cell not after its neighbour.
   std::vector<Facet> result;
-  for (auto f = Tr.finite_facets_begin(); f != Tr.finite_facets_end(); ++f)
-    if (f->first->info().facets[f->second].restricted)
-      result.push_back(*f);
+  for (auto it = Tr.all_cells_begin(); it != Tr.all_cells_end(); ++it)
+  {
+    const CellHandle c = it;
+    for (int i = 0; i < 4; ++i)
+      if (c->info().facets[i].restricted && !(c->neighbor(i) < c))
+        result.emplace_back(c, i);
+  }
   return result;
 }
 
