@@ -240,11 +240,17 @@ void RestrictedDelaunay::update()
 {
   std::vector<CellHandle> fresh;
   if (KnownVertices > 0 && Tr.number_of_vertices() == KnownVertices + NotedInsertions)
+  {
     fresh = pendingCells();
+    ++IncrementalUpdates;
+  }
   else
+  {
     for (auto c = Tr.all_cells_begin(); c != Tr.all_cells_end(); ++c)
       if (!c->info().valid)
         fresh.push_back(c);
+    ++ScanningUpdates;
+  }
   Pending.clear();
   NotedInsertions = 0;
   KnownVertices = Tr.number_of_vertices();

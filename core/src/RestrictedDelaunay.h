@@ -67,6 +67,9 @@ public:
   bool starStaysDelaunay(VertexHandle v, const Point& p) const;
   /// Moves so far that set the point in place (the star stayed Delaunay, no new cells).
   long inPlaceMoves() const { return InPlaceMoves; }
+  /// update() calls so far that visited the noted stars only, and that scanned every cell.
+  long incrementalUpdates() const { return IncrementalUpdates; }
+  long scanningUpdates() const { return ScanningUpdates; }
   /// Marks the cells incident to v for recomputation by the next update() and resets
   /// the vertex's caches; for a caller that changed v's point itself.
   void invalidateStar(VertexHandle v);
@@ -129,6 +132,7 @@ private:
   CreaseDistance DistanceToCreases;
   unsigned Epoch = 0;
   long InPlaceMoves = 0;
+  long IncrementalUpdates = 0, ScanningUpdates = 0;
   std::map<EdgeKey, EdgeRecord> Edges;
   std::vector<VertexHandle> Pending; ///< inserted or invalidated since the last update()
   size_t NotedInsertions = 0;        ///< insertions among them
