@@ -206,13 +206,17 @@ std::vector<CreaseHit> SurfaceOracle::polygonCreaseIntersections(const std::vect
   std::vector<CreaseHit> hits;
   if (polygon.size() < 3 || T->creaseSegments.shapes.empty())
     return hits;
-  using Result = SegmentTree::Tree::Intersection_and_primitive_id<Triangle>::Type;
-  // Most faces are nowhere near a crease: one traversal with their bounding box
-  // settles them before the exact triangle queries.
+  // Most faces are nowhere near a crease: one traversal with their bounding box settles
+  // them, and gives the few segments near the others. Those are listed in the tree's
+  // leaf order, the order a triangle query would report them in, so testing each fan
+  // triangle against them alone finds the same hits, in the same order, as a traversal
+  // per triangle.
   CGAL::Bbox_3 box = toCgal(polygon[0]).bbox();
   for (const Vec3& p : polygon)
     box += toCgal(p).bbox();
-  if (!T->creaseSegments.tree.do_intersect(box))
+  std::vector<SegmentTree::Tree::Primitive_id> near;
+  T->creaseSegments.tree.all_intersected_primitives(box, std::back_inserter(near));
+  if (near.empty())
     return hits;
   // A Voronoi face is convex and planar: a fan of triangles covers it exactly.
   for (size_t i = 1; i + 1 < polygon.size(); ++i)
@@ -220,12 +224,13 @@ std::vector<CreaseHit> SurfaceOracle::polygonCreaseIntersections(const std::vect
     const Triangle t(toCgal(polygon[0]), toCgal(polygon[i]), toCgal(polygon[i + 1]));
     if (t.is_degenerate())
       continue;
-    std::vector<Result> results;
-    T->creaseSegments.tree.all_intersections(t, std::back_inserter(results));
-    for (const auto& r : results)
+    for (const auto& id : near)
     {
-      const Vec3 p = fromCgal(representativePoint(r.first));
-      const auto owner = T->creaseSegmentOwner[T->creaseSegments.idOf(r.second)];
+      const auto crossing = CGAL::intersection(t, *id);
+      if (!crossing)
+        continue;
+      const Vec3 p = fromCgal(representativePoint(*crossing));
+      const auto owner = T->creaseSegmentOwner[T->creaseSegments.idOf(id)];
       const int crease = owner[0], segment = owner[1];
       const bool duplicate = std::any_of(hits.begin(), hits.end(), [&](const CreaseHit& h) {
         return h.crease == crease && distance(h.point, p) <= T->tolerance;
