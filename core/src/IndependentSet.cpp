@@ -25,15 +25,8 @@ bool SteinerPlacement::conflicts(const Point& p, CellHandle hint, std::vector<Ce
   return conflictsFrom(p, c, cells);
 }
 
-bool SteinerPlacement::conflictsFrom(const Point& p, CellHandle start, std::vector<CellHandle>& cells) const
-{
-  cells.clear();
-  std::vector<Facet> boundary;
-  Rdt.triangulation().find_conflicts(p, start, std::back_inserter(boundary), std::back_inserter(cells));
-  return !cells.empty();
-}
-
-bool SteinerPlacement::claimedInConflict(const Point& p, CellHandle start, unsigned claimed) const
+bool SteinerPlacement::conflictsFrom(const Point& p, CellHandle start, std::vector<CellHandle>& cells,
+                                     unsigned claimed) const
 {
   const Delaunay& tr = Rdt.triangulation();
   if (++Walk == 0) // wrapped: forget every old stamp so none is mistaken for this walk's
@@ -42,27 +35,34 @@ bool SteinerPlacement::claimedInConflict(const Point& p, CellHandle start, unsig
       c->info().walkStamp = 0;
     Walk = 1;
   }
-  // find_conflicts takes the located cell unconditionally, then every neighbour whose
-  // circumsphere (symbolically perturbed) strictly contains p.
+  // CGAL's find_conflicts, step for step: the located cell first, then a depth-first
+  // search that reports each neighbour whose circumsphere (symbolically perturbed)
+  // strictly contains p when it finds it. So the cells come in find_conflicts' order.
+  cells.clear();
   WalkStack.assign(1, start);
   start->info().walkStamp = Walk;
+  cells.push_back(start);
+  if (claimed != 0 && start->info().regionStamp == claimed)
+    return false;
   while (!WalkStack.empty())
   {
     const CellHandle c = WalkStack.back();
     WalkStack.pop_back();
-    if (c->info().regionStamp == claimed)
-      return true;
     for (int i = 0; i < 4; ++i)
     {
       const CellHandle n = c->neighbor(i);
       if (n->info().walkStamp == Walk)
         continue;
       n->info().walkStamp = Walk;
-      if (tr.side_of_sphere(n, p, true) == CGAL::ON_BOUNDED_SIDE)
-        WalkStack.push_back(n);
+      if (tr.side_of_sphere(n, p, true) != CGAL::ON_BOUNDED_SIDE)
+        continue;
+      if (claimed != 0 && n->info().regionStamp == claimed)
+        return false;
+      WalkStack.push_back(n);
+      cells.push_back(n);
     }
   }
-  return false;
+  return true;
 }
 
 const FacetRecord* SteinerPlacement::encroachedFacet(const Point& p, const std::vector<CellHandle>& cells,
@@ -135,9 +135,8 @@ bool SteinerPlacement::place(SteinerCandidate& c, std::vector<CellHandle>& regio
     const CellHandle start = tr.locate(c.point, type, li, lj, c.hint);
     if (type == Delaunay::VERTEX)
       return false;
-    if (claimed != 0 && claimedInConflict(c.point, start, claimed))
-      return false;
-    if (!conflictsFrom(c.point, start, cells))
+    // Most candidates at a batch's end are refused here, at the first claimed cell.
+    if (!conflictsFrom(c.point, start, cells, claimed))
       return false;
   }
   if (c.kind == VertexKind::Interior)

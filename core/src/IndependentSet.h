@@ -42,12 +42,10 @@ public:
 
 private:
   bool conflicts(const Point& p, CellHandle hint, std::vector<CellHandle>& cells) const;
-  /// The conflict region of p, from the cell that contains it, holds a cell stamped
-  /// `claimed`. Walks the region as CGAL's find_conflicts does (same start, same
-  /// predicate, so the same cells) but stops at the first claimed cell: most candidates
-  /// of a batch's end are refused here, without building their region.
-  bool claimedInConflict(const Point& p, CellHandle start, unsigned claimed) const;
-  bool conflictsFrom(const Point& p, CellHandle start, std::vector<CellHandle>& cells) const;
+  /// The cells in conflict with p, from `start` (the cell containing p), in the order
+  /// CGAL's find_conflicts gives them. With `claimed` non-zero, false as soon as one of
+  /// them carries that stamp, before the rest of the region is searched.
+  bool conflictsFrom(const Point& p, CellHandle start, std::vector<CellHandle>& cells, unsigned claimed = 0) const;
   const FacetRecord* encroachedFacet(const Point& p, const std::vector<CellHandle>& cells, CellHandle& on,
                                      int& index) const;
   /// A Steiner point on its primitive's dual is the centre of an empty ball through the
@@ -58,7 +56,7 @@ private:
   const EdgeRecord* encroachedEdge(const Point& p, const std::vector<CellHandle>& cells) const;
 
   const RestrictedDelaunay& Rdt;
-  mutable unsigned Walk = 0;                 ///< stamp of the current claimedInConflict walk
+  mutable unsigned Walk = 0;                 ///< stamp of the current conflict walk
   mutable std::vector<CellHandle> WalkStack; ///< reused between walks
 };
 
