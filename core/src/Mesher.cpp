@@ -235,13 +235,14 @@ bool reportStop(Stop stop, const MeshOptions& options, ProgressMonitor* monitor,
 /// perturbation (paper 2.6) removes such tets where it runs.
 TetMesh extractMesh(const Delaunay& tr, const SurfaceOracle& oracle, const Similarity& frame, int& dropped)
 {
-  std::map<int, Point> world; // by vertex id
-  auto worldPoint = [&](VertexHandle v) -> const Point& {
-    auto it = world.find(v->info().id);
-    if (it == world.end())
-      it = world.emplace(v->info().id, toPoint(frame.toWorld(toVec(v->point())))).first;
-    return it->second;
-  };
+  // Points numbered by vertex id (insertion order, dense): deterministic.
+  int idCount = 0;
+  for (auto v = tr.finite_vertices_begin(); v != tr.finite_vertices_end(); ++v)
+    idCount = std::max(idCount, v->info().id + 1);
+  std::vector<Point> world(idCount); // by vertex id
+  for (auto v = tr.finite_vertices_begin(); v != tr.finite_vertices_end(); ++v)
+    world[v->info().id] = toPoint(frame.toWorld(toVec(v->point())));
+  auto worldPoint = [&](VertexHandle v) -> const Point& { return world[v->info().id]; };
   auto isOutput = [&](CellHandle c) {
     if (tr.is_infinite(c) || !isMeshTet(c))
       return false;
@@ -254,10 +255,6 @@ TetMesh extractMesh(const Delaunay& tr, const SurfaceOracle& oracle, const Simil
   for (auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c)
     if (isMeshTet(c) && !isOutput(c))
       ++dropped;
-  // Points numbered by vertex id (insertion order, dense): deterministic.
-  int idCount = 0;
-  for (auto v = tr.finite_vertices_begin(); v != tr.finite_vertices_end(); ++v)
-    idCount = std::max(idCount, v->info().id + 1);
   std::vector<VertexHandle> used(idCount);
   for (auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c)
     if (isOutput(c))
