@@ -190,7 +190,9 @@ bool RestrictedDelaunay::dualCreaseHit(const Edge& e, EdgeRecord& out) const
 {
   const VertexHandle a = e.first->vertex(e.second), b = e.first->vertex(e.third);
   const Vec3 pa = toVec(a->point());
-  std::vector<Vec3> polygon;
+  // Called for every dirty edge, from each worker thread: keep one buffer per thread.
+  thread_local std::vector<Vec3> polygon;
+  polygon.clear();
   double farthest = 0; // largest circumradius of the incident cells
   auto circulator = Tr.incident_cells(e);
   const auto done = circulator;
