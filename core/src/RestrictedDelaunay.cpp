@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace isotet::detail {
 
@@ -372,16 +373,24 @@ void RestrictedDelaunay::recompute(const std::vector<CellHandle>& fresh)
   auto byId = [](VertexHandle a, VertexHandle b) { return a->info().id < b->info().id; };
   std::sort(corners.begin(), corners.end(), byId);
   corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+  // Each such edge is found once, from its endpoint of the lower id, among the
+  // restricted edges (a map by sorted ids) that start there.
+  std::vector<int> cornerIds;
+  for (VertexHandle v : corners)
+    cornerIds.push_back(v->info().id);
   std::vector<EdgeKey> gone;
   for (size_t i = 0; i < corners.size(); ++i)
-    for (size_t j = i + 1; j < corners.size(); ++j)
+    for (auto it = Edges.lower_bound({cornerIds[i], std::numeric_limits<int>::min()});
+         it != Edges.end() && it->first.first == cornerIds[i]; ++it)
     {
-      const EdgeKey key = edgeKey(corners[i], corners[j]);
-      if (Edges.count(key) == 0 || std::binary_search(dirty.begin(), dirty.end(), std::make_pair(key, Edge()), byKey))
+      const EdgeKey& key = it->first;
+      const auto j = std::lower_bound(cornerIds.begin(), cornerIds.end(), key.second);
+      if (j == cornerIds.end() || *j != key.second ||
+          std::binary_search(dirty.begin(), dirty.end(), std::make_pair(key, Edge()), byKey))
         continue;
       CellHandle c;
       int a, b;
-      if (!Tr.is_edge(corners[i], corners[j], c, a, b))
+      if (!Tr.is_edge(corners[i], corners[j - cornerIds.begin()], c, a, b))
         gone.push_back(key);
     }
   for (const EdgeKey& key : gone)
