@@ -470,8 +470,8 @@ double FieldNumber(vtkFieldData* fields, const char* name)
   return array && array->GetNumberOfTuples() > 0 ? array->GetTuple1(0) : -1;
 }
 
-/// The mesh: line (its leading fields are what scripts grep), then one line for each of
-/// the optimization and the perturbation that ran.
+/// The refinement's profile, the mesh: line (its leading fields are what scripts grep),
+/// then one line for each of the optimization and the perturbation that ran.
 void PrintMeshSummary(vtkUnstructuredGrid* mesh, double seconds, bool perturbationRequested)
 {
   vtkDataArray* minAngles = mesh->GetCellData()->GetArray("MinDihedralAngle");
@@ -491,6 +491,11 @@ void PrintMeshSummary(vtkUnstructuredGrid* mesh, double seconds, bool perturbati
   // that stopped early (limit, abort, stall) skips it, and only a run of it takes time.
   const bool perturbed = perturbationRequested && FieldNumber(f, "SecondsPerturbation") > 0;
   const bool optimized = FieldInt(f, "OptimizationPasses") > 0;
+  // Where the refinement's time went, before the mesh: line that scripts read last.
+  std::printf("refinement: rounds %d, seconds in update %.2f, bad elements %.2f, independent set %.2f, "
+              "insertion %.2f\n",
+    FieldInt(f, "Rounds"), FieldNumber(f, "SecondsUpdate"), FieldNumber(f, "SecondsBadElements"),
+    FieldNumber(f, "SecondsIndependentSet"), FieldNumber(f, "SecondsInsertion"));
   std::printf("mesh: vertices %lld, tets %lld, min dihedral %.2f, max dihedral %.2f, "
               "tets under 10 deg %lld, under 15 deg %lld, seconds %.2f",
     static_cast<long long>(mesh->GetNumberOfPoints()),
@@ -499,10 +504,6 @@ void PrintMeshSummary(vtkUnstructuredGrid* mesh, double seconds, bool perturbati
   if (perturbed)
     std::printf(", slivers left %d", FieldInt(f, "SliversLeft"));
   std::printf("\n");
-  std::printf("refinement: rounds %d, seconds in update %.2f, bad elements %.2f, independent set %.2f, "
-              "insertion %.2f\n",
-    FieldInt(f, "Rounds"), FieldNumber(f, "SecondsUpdate"), FieldNumber(f, "SecondsBadElements"),
-    FieldNumber(f, "SecondsIndependentSet"), FieldNumber(f, "SecondsInsertion"));
   if (optimized)
   {
     std::printf("optimization: passes %d, moved %lld, locked %.2f, seconds %.2f\n",
