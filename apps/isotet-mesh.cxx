@@ -470,8 +470,8 @@ double FieldNumber(vtkFieldData* fields, const char* name)
   return array && array->GetNumberOfTuples() > 0 ? array->GetTuple1(0) : -1;
 }
 
-/// The refinement's profile, the mesh: line (its leading fields are what scripts grep),
-/// then one line for each of the optimization and the perturbation that ran.
+/// The mesh: line (its leading fields are what scripts grep), then one line for each of
+/// the optimization and the perturbation that ran.
 void PrintMeshSummary(vtkUnstructuredGrid* mesh, double seconds, bool perturbationRequested)
 {
   vtkDataArray* minAngles = mesh->GetCellData()->GetArray("MinDihedralAngle");
@@ -491,11 +491,6 @@ void PrintMeshSummary(vtkUnstructuredGrid* mesh, double seconds, bool perturbati
   // that stopped early (limit, abort, stall) skips it, and only a run of it takes time.
   const bool perturbed = perturbationRequested && FieldNumber(f, "SecondsPerturbation") > 0;
   const bool optimized = FieldInt(f, "OptimizationPasses") > 0;
-  // Where the refinement's time went, before the mesh: line that scripts read last.
-  std::printf("refinement: rounds %d, seconds in update %.2f, bad elements %.2f, independent set %.2f, "
-              "insertion %.2f\n",
-    FieldInt(f, "Rounds"), FieldNumber(f, "SecondsUpdate"), FieldNumber(f, "SecondsBadElements"),
-    FieldNumber(f, "SecondsIndependentSet"), FieldNumber(f, "SecondsInsertion"));
   std::printf("mesh: vertices %lld, tets %lld, min dihedral %.2f, max dihedral %.2f, "
               "tets under 10 deg %lld, under 15 deg %lld, seconds %.2f",
     static_cast<long long>(mesh->GetNumberOfPoints()),
@@ -517,6 +512,19 @@ void PrintMeshSummary(vtkUnstructuredGrid* mesh, double seconds, bool perturbati
       FieldNumber(f, "SecondsPerturbation"));
   }
   std::fflush(stdout);
+}
+
+/// Where the refinement's time went (with the progress, on stderr): batches, and the
+/// seconds of its update, bad elements, independent sets and insertions.
+void PrintRefinementProfile(vtkUnstructuredGrid* mesh)
+{
+  vtkFieldData* f = mesh->GetFieldData();
+  std::fprintf(stderr,
+    "profile: rounds %d, seconds in update %.2f, bad elements %.2f, independent set %.2f, insertion %.2f, "
+    "optimization %.2f, perturbation %.2f\n",
+    FieldInt(f, "Rounds"), FieldNumber(f, "SecondsUpdate"), FieldNumber(f, "SecondsBadElements"),
+    FieldNumber(f, "SecondsIndependentSet"), FieldNumber(f, "SecondsInsertion"), FieldNumber(f, "SecondsOptimization"),
+    FieldNumber(f, "SecondsPerturbation"));
 }
 
 /// A count to two significant digits: what an estimate deserves.
@@ -703,6 +711,8 @@ int Run(int argc, char* argv[])
   if (mesh->GetNumberOfCells() == 0)
     throw std::runtime_error("the mesher produced no tetrahedra");
   PrintMeshSummary(mesh, seconds, args.perturb);
+  if (!args.quiet)
+    PrintRefinementProfile(mesh);
   if (!args.timings)
     RemoveTimings(mesh->GetFieldData());
   WriteBinary<vtkXMLUnstructuredGridWriter>(mesh, args.output, messages);

@@ -43,7 +43,7 @@ def timed(cmd, timeout):
             sys.stderr.write('failed: %s\n%s\n' % (' '.join(cmd), p.stderr[-2000:]))
             return None
         wall, kb = t.read().split()[-2:]
-        return float(wall), int(kb) / 1024.0, p.stdout
+        return float(wall), int(kb) / 1024.0, p.stdout + p.stderr
 
 
 def field(text, pattern, cast=float):
@@ -53,7 +53,7 @@ def field(text, pattern, cast=float):
 
 def isotet_run(binary, surface, L, E, full, threads, timeout, out):
     cmd = [binary, surface, '-o', out, '--size', repr(L), '--approx', repr(E), '--facet-ratio', '2',
-           '--tet-ratio', '2', '--feature-angle', '60', '--quiet']
+           '--tet-ratio', '2', '--feature-angle', '60']
     if threads is not None:  # an older build may not know the option
         cmd += ['--threads', str(threads)]
     if not full:
@@ -64,10 +64,10 @@ def isotet_run(binary, surface, L, E, full, threads, timeout, out):
     wall, mb, text = r
     row = {'seconds': wall, 'mb': mb, 'tets': field(text, r'tets (\d+)', int),
            'vertices': field(text, r'vertices (\d+)', int), 'min': field(text, r'min dihedral ([\d.]+)'),
-           'rounds': field(text, r'rounds (\d+)', int)}
+           'rounds': field(text, r'profile: rounds (\d+)', int)}
     for key, pattern in [('update', r'update ([\d.]+)'), ('bad', r'bad elements ([\d.]+)'),
                          ('set', r'independent set ([\d.]+)'), ('insert', r'insertion ([\d.]+)'),
-                         ('opt', r'optimization: .*seconds ([\d.]+)'), ('perturb', r'perturbation: .*seconds ([\d.]+)')]:
+                         ('opt', r'profile: .*optimization ([\d.]+)'), ('perturb', r'profile: .*perturbation ([\d.]+)')]:
         row[key] = field(text, pattern)
     return row
 
