@@ -153,25 +153,12 @@ private:
   {
     for (const Facet& f : Rdt.restrictedFacets())
     {
-      FacetRecord& r = f.first->info().facets[f.second];
+      // Facets are recomputed each scan: there are few of them (the surface), and a
+      // cache would cost every cell four more records' worth of memory.
+      const FacetRecord& r = RestrictedDelaunay::facet(f.first, f.second);
       const auto v = facetVertices(f.first, f.second);
       double error = 0;
-      double s = 0;
-      if (Token != 0 && r.badnessToken == Token)
-      {
-        s = r.badness;
-        error = r.error;
-      }
-      else
-      {
-        s = facetBadness(f.first, f.second, Criteria, &error);
-        if (Token != 0)
-        {
-          r.badnessToken = Token;
-          r.badness = s;
-          r.error = error;
-        }
-      }
+      double s = facetBadness(f.first, f.second, Criteria, &error);
       Facets.push_back({f, v, error});
       if (Criteria.preserveTopology &&
           !PscMembership::shareValue({&patchesOf(Membership, v[0]), &patchesOf(Membership, v[1]), &patchesOf(Membership, v[2])}))

@@ -51,8 +51,8 @@ struct BadElements
 
 /// Scans the restricted triangulation (RestrictedDelaunay::update() must be current).
 /// A non-zero `cacheToken` names the criteria: the geometric badness of each restricted
-/// tet and facet is then computed once, stored with it, and reused by later scans with
-/// the same token until the element is recomputed. The caller keeps one token per
+/// tet is then computed once, stored with it, and reused by later scans with the same
+/// token until the tet is recomputed. The caller keeps one token per
 /// criteria (0: compute everything afresh, cache untouched).
 BadElements findBadElements(const RestrictedDelaunay& rdt, const ResolvedCriteria& criteria,
                             const PscMembership& membership, unsigned cacheToken = 0);

@@ -40,10 +40,6 @@ struct FacetRecord
   bool restricted = false; ///< the dual Voronoi edge meets the surface
   int patch = -1;          ///< patch of the chosen surface point
   Point surfacePoint;      ///< farthest intersection from the facet's circumcenter
-  /// Badness and approximation error under the criteria of `badnessToken` (0: none yet),
-  /// cached by the refinement loop on the side restrictedFacets() reports.
-  unsigned badnessToken = 0;
-  double badness = 0, error = 0;
 };
 
 /// Cached restricted state of a cell. A freshly created cell has valid == false: CGAL

@@ -124,7 +124,6 @@ void RestrictedDelaunay::restrictSeparatingFacets(const std::vector<CellHandle>&
       r.restricted = true;
       r.surfacePoint = toPoint(cp.point);
       r.patch = cp.feature;
-      r.badnessToken = 0;
       n->info().facets[n->index(c)] = r;
     }
 }
