@@ -51,7 +51,7 @@ const char* const Usage =
   "         [--sizing-gradation K] [--perturb|--no-perturb] [--sliver-bound DEG]\n"
   "         [--max-perturbation-rounds N] [--topology] [--manifold] [--seed N]\n"
   "         [--max-vertices N] [--analyze-only] [--estimate-only] [--features OUT.vtp]\n"
-  "         [--quiet]\n"
+  "         [--quiet] [--repair [--repair-tolerance T] [--max-hole-edges N]]\n"
   "         [--sizing-field FIELD --sizing-array NAME [--approx-array NAME]]\n"
   "         [--no-timings]\n"
   "Refinement is interleaved with --optimizer (Natural ODT by default), --opt-iterations\n"
@@ -65,6 +65,11 @@ const char* const Usage =
   "bounding-box diagonal).\n"
   "--no-timings leaves the Seconds* arrays out of OUTPUT, which is then bit-identical\n"
   "for the same input, options and seed.\n"
+  "--repair fixes a copy of INPUT before meshing: merges vertices closer than\n"
+  "--repair-tolerance (default 1e-6 of the bounding-box diagonal), removes degenerate and\n"
+  "duplicated triangles, orients, stitches, fills holes of at most --max-hole-edges edges\n"
+  "and resolves self-intersections; one warning lists what changed, and --features\n"
+  "writes the repaired surface.\n"
   "INPUT: .off .stl .obj .ply .vtp .vtk (polygonal surface; lines tag sharp edges)\n"
   "FIELD: any VTK dataset (.vti .vtu .vtp .vts .vtr .vtk) whose point or cell arrays give\n"
   "       the local maximum edge length (--sizing-array) and approximation error\n";
@@ -94,6 +99,7 @@ void PrintUsage()
             << defaults->GetSizingGradation() << " "
             << (defaults->GetPerturbSlivers() ? "--perturb" : "--no-perturb")
             << " --sliver-bound " << defaults->GetSliverBound()
+            << " --max-hole-edges " << defaults->GetMaxHoleEdges()
             << "\n          --max-perturbation-rounds " << defaults->GetMaxPerturbationRounds()
             << "\n";
 }
@@ -121,6 +127,9 @@ struct Arguments
   double sliverBound = 0;
   int maxPerturbationRounds = 0;
   bool timings = true;
+  bool repair = false;
+  double repairTolerance = 0;
+  int maxHoleEdges = 0; // the filter's default (ParseArguments)
   bool topology = false;
   bool manifold = false;
   int seed = 0;
@@ -194,6 +203,7 @@ Arguments ParseArguments(int argc, char* argv[])
     args.perturb = defaults->GetPerturbSlivers();
     args.sliverBound = defaults->GetSliverBound();
     args.maxPerturbationRounds = defaults->GetMaxPerturbationRounds();
+    args.maxHoleEdges = defaults->GetMaxHoleEdges();
   }
   std::vector<std::string> words(argv + 1, argv + argc);
   for (size_t i = 0; i < words.size(); ++i)
@@ -258,6 +268,12 @@ Arguments ParseArguments(int argc, char* argv[])
       args.perturb = false;
     else if (word == "--perturb")
       args.perturb = true;
+    else if (word == "--repair")
+      args.repair = true;
+    else if (word == "--repair-tolerance")
+      args.repairTolerance = ParseNumberIn(word, value(), 0, 1e300);
+    else if (word == "--max-hole-edges")
+      args.maxHoleEdges = ParseInteger(word, value());
     else if (word == "--no-timings")
       args.timings = false;
     else if (word == "--topology")
@@ -642,6 +658,9 @@ int Run(int argc, char* argv[])
   mesher->SetFacetShapeBound(args.facetRatio);
   mesher->SetTetShapeBound(args.tetRatio);
   mesher->SetFeatureAngle(args.featureAngle);
+  mesher->SetRepairInput(args.repair);
+  mesher->SetRepairTolerance(args.repairTolerance);
+  mesher->SetMaxHoleEdges(args.maxHoleEdges);
   mesher->SetOptimizer(args.optimizer);
   mesher->SetOptimizationIterations(args.optIterations);
   mesher->SetFinalOptimizationIterations(args.finalOptIterations);

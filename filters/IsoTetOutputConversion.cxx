@@ -257,6 +257,42 @@ void AddEstimate(const isotet::SizeEstimate& estimate, vtkPolyData* output)
   AddEstimateValues(estimate, output->GetFieldData());
 }
 
+void AddRepairReport(const isotet::RepairReport& report, vtkPolyData* output)
+{
+  vtkFieldData* fields = output->GetFieldData();
+  AddFieldValue(fields, "RepairVerticesMerged", report.verticesMerged);
+  AddFieldValue(fields, "RepairDegenerateTrianglesRemoved", report.degenerateTrianglesRemoved);
+  AddFieldValue(fields, "RepairDuplicateTrianglesRemoved", report.duplicateTrianglesRemoved);
+  AddFieldValue(fields, "RepairTrianglesReoriented", report.trianglesReoriented);
+  AddFieldValue(fields, "RepairVerticesSplit", report.verticesSplit);
+  AddFieldValue(fields, "RepairBordersStitched", report.bordersStitched);
+  AddFieldValue(fields, "RepairHolesFilled", report.holesFilled);
+  AddFieldValue(fields, "RepairHoleTrianglesAdded", report.holeTrianglesAdded);
+  AddFieldValue(fields, "RepairIntersectionsResolved", report.intersectionsResolved);
+  AddFieldValue(fields, "RepairIntersectionsLeft", report.intersectionsLeft);
+  AddFieldValue(fields, "RepairSharpEdgesDropped", report.sharpEdgesDropped);
+  AddFieldValue(fields, "RepairFeatureVerticesDropped", report.featureVerticesDropped);
+  AddFieldValue(fields, "RepairTolerance", report.toleranceUsed);
+}
+
+void RepairedSurfaceToPolyData(const isotet::SurfaceInput& surface, vtkPolyData* output)
+{
+  output->Initialize();
+  output->SetPoints(MakePoints(surface.points));
+  vtkNew<vtkCellArray> polys;
+  for (const auto& face : surface.faces)
+  {
+    polys->InsertNextCell(static_cast<int>(face.size()));
+    for (int v : face)
+      polys->InsertCellPoint(v);
+  }
+  output->SetPolys(polys);
+  const vtkIdType numCells = polys->GetNumberOfCells();
+  output->GetCellData()->AddArray(MakeIntArray("PatchId", numCells, -1));
+  output->GetCellData()->AddArray(MakeIntArray("CreaseId", numCells, -1));
+  output->GetCellData()->AddArray(MakeIntArray("FeatureKind", numCells, -1));
+}
+
 void BoundaryToPolyData(const isotet::TetMesh& mesh, vtkPolyData* output)
 {
   output->Initialize();

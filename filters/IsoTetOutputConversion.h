@@ -4,6 +4,7 @@
 
 #include "isotet/InputComplex.h"
 #include "isotet/Mesher.h"
+#include "isotet/SurfaceRepair.h"
 
 class vtkPolyData;
 class vtkUnstructuredGrid;
@@ -16,6 +17,18 @@ namespace isotet_vtk
 /// the other cell types. Field data: Points, Triangles, Patches, Creases, Corners, Darts,
 /// Tips, Cusps, Components, Cavities, Subdomains (one value each).
 void SurfaceFeaturesToPolyData(const isotet::InputComplex& complex, vtkPolyData* output);
+
+/// What Repair Input changed, as field data (one value each): RepairVerticesMerged,
+/// RepairDegenerateTrianglesRemoved, RepairDuplicateTrianglesRemoved,
+/// RepairTrianglesReoriented, RepairVerticesSplit, RepairBordersStitched,
+/// RepairHolesFilled, RepairHoleTrianglesAdded, RepairIntersectionsResolved,
+/// RepairIntersectionsLeft, RepairSharpEdgesDropped, RepairFeatureVerticesDropped,
+/// RepairTolerance.
+void AddRepairReport(const isotet::RepairReport& report, vtkPolyData* output);
+
+/// A repaired surface that failed the input checks, for the user to inspect: its
+/// triangles with PatchId, CreaseId and FeatureKind all -1 (no analysis was made).
+void RepairedSurfaceToPolyData(const isotet::SurfaceInput& surface, vtkPolyData* output);
 
 /// The estimate of a run as field data: EstimatedVertices, EstimatedTets,
 /// EstimatedSeconds, EstimatedMegabytes.

@@ -7,6 +7,7 @@
 
 #include "isotet/InputComplex.h"
 #include "isotet/Mesher.h"
+#include "isotet/SurfaceRepair.h"
 
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
@@ -143,6 +144,7 @@ vtkIsoTetMesher::vtkIsoTetMesher()
   this->PerturbSlivers = defaults.perturbSlivers;
   this->SliverBound = defaults.sliverBound;
   this->MaxPerturbationRounds = defaults.maxPerturbationRounds;
+  this->MaxHoleEdges = isotet::RepairOptions().maxHoleEdges;
 
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(3);
@@ -235,8 +237,8 @@ void RequireValidLockingInterval(const double interval[2])
 
 } // namespace
 
-isotet::SurfaceInput vtkIsoTetMesher::ConvertSurface(
-  vtkPolyData* input, vtkDataArray* featureFlags, vtkDataArray* patchIds)
+isotet::SurfaceInput vtkIsoTetMesher::ConvertSurface(vtkPolyData* input,
+  vtkDataArray* featureFlags, vtkDataArray* patchIds, bool& sharpEdgesDetected)
 {
   isotet_vtk::SurfaceConversionReport report;
   isotet::SurfaceInput surface = isotet_vtk::SurfaceInputFromPolyData(
@@ -251,7 +253,23 @@ isotet::SurfaceInput vtkIsoTetMesher::ConvertSurface(
                                << " polygon(s) with fewer than three points.");
   if (report.ignoredVertexCells > 0)
     vtkWarningMacro("Ignored " << report.ignoredVertexCells << " vertex cell(s).");
+  sharpEdgesDetected = report.sharpEdgesDetected;
   return surface;
+}
+
+isotet::RepairReport vtkIsoTetMesher::RepairSurface(
+  isotet::SurfaceInput& surface, bool sharpEdgesDetected)
+{
+  isotet::RepairOptions options;
+  options.tolerance = this->RepairTolerance;
+  options.maxHoleEdges = this->MaxHoleEdges;
+  // Detected sharp edges belong to the input's triangles: detect them again on the result.
+  if (sharpEdgesDetected)
+    options.featureAngle = this->FeatureAngle;
+  const isotet::RepairReport report = isotet::repairSurface(surface, options);
+  if (report.changed())
+    vtkWarningMacro(<< report.summary());
+  return report;
 }
 
 isotet::Criteria vtkIsoTetMesher::MakeCriteria() const
@@ -312,6 +330,8 @@ int vtkIsoTetMesher::RequestData(
   this->EstimatedVertices = this->EstimatedTets = this->EstimatedSeconds = this->EstimatedMegabytes = -1;
   // Analysis first: its result (Surface Features) is useful even when meshing fails.
   bool analysed = false;
+  bool repairedSurfaceShown = false;
+  bool repairing = false; // an InputError now comes from the repair itself
   try
   {
     this->SetProgressText("IsoTet: analysing the input surface");
@@ -323,11 +343,38 @@ int vtkIsoTetMesher::RequestData(
     vtkDataArray* patchIds = this->SelectedArray(PatchIdArray, input, association);
     RequireAssociation(patchIds, association, vtkDataObject::FIELD_ASSOCIATION_CELLS,
       "The patch id array must be cell data");
-    const isotet::InputComplex complex =
-      isotet::InputComplex::build(this->ConvertSurface(input, featureFlags, patchIds));
+    bool sharpEdgesDetected = false;
+    // A copy: the input dataset is never modified, repaired or not.
+    isotet::SurfaceInput surface = this->ConvertSurface(input, featureFlags, patchIds, sharpEdgesDetected);
+    isotet::RepairReport repair;
+    if (this->RepairInput)
+    {
+      repairing = true;
+      repair = this->RepairSurface(surface, sharpEdgesDetected);
+      repairing = false;
+    }
+    const isotet::InputComplex complex = [&] {
+      try
+      {
+        return isotet::InputComplex::build(surface);
+      }
+      catch (const isotet::InputError&)
+      {
+        // What the repair made, for the user to find the elements the error names.
+        if (repair.ran && repair.changed())
+        {
+          isotet_vtk::RepairedSurfaceToPolyData(surface, features);
+          isotet_vtk::AddRepairReport(repair, features);
+          repairedSurfaceShown = true;
+        }
+        throw;
+      }
+    }();
     for (const std::string& warning : complex.warnings())
       vtkWarningMacro(<< warning);
     isotet_vtk::SurfaceFeaturesToPolyData(complex, features);
+    if (repair.ran)
+      isotet_vtk::AddRepairReport(repair, features);
     analysed = true;
     this->UpdateProgress(0.05);
 
@@ -384,7 +431,15 @@ int vtkIsoTetMesher::RequestData(
   }
   catch (const isotet::InputError& error)
   {
-    vtkErrorMacro("Invalid input surface: " << error.what());
+    // Messages are those of the checks, extended: scripts match them.
+    if (repairing)
+      vtkErrorMacro("Invalid input surface, which Repair Input cannot fix: " << error.what());
+    else if (this->RepairInput)
+      vtkErrorMacro("Invalid input surface after Repair Input: " << error.what());
+    else if (isotet::isRepairable(error.kind()))
+      vtkErrorMacro("Invalid input surface: " << error.what() << "; " << isotet::RepairHint);
+    else
+      vtkErrorMacro("Invalid input surface: " << error.what());
   }
   catch (const std::exception& error)
   {
@@ -398,7 +453,7 @@ int vtkIsoTetMesher::RequestData(
   // Only reached after an error: leave no half-filled output behind.
   tetrahedra->Initialize();
   boundary->Initialize();
-  if (!analysed)
+  if (!analysed && !repairedSurfaceShown)
     features->Initialize();
   return 1;
 }
@@ -423,6 +478,10 @@ void vtkIsoTetMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PreserveTopology: " << this->PreserveTopology << "\n";
   os << indent << "ManifoldBoundary: " << this->ManifoldBoundary << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
+  os << indent << "RepairInput: " << this->RepairInput << "\n";
+  os << indent << "RepairTolerance: " << this->RepairTolerance
+     << (this->RepairTolerance <= 0 ? " (automatic)" : "") << "\n";
+  os << indent << "MaxHoleEdges: " << this->MaxHoleEdges << "\n";
   os << indent << "MaxVertices: " << this->MaxVertices << "\n";
   os << indent << "MaxRounds: " << this->MaxRounds << "\n";
   os << indent << "Seed: " << this->Seed << "\n";

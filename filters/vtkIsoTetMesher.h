@@ -29,6 +29,15 @@
  * and the estimate of the run (EstimatedVertices, EstimatedTets, EstimatedSeconds,
  * EstimatedMegabytes).
  *
+ * RepairInput (off by default) repairs a copy of the input first (isotet::repairSurface:
+ * merge vertices closer than RepairTolerance, remove degenerate and duplicated triangles,
+ * orient, stitch, fill holes of at most MaxHoleEdges edges, resolve self-intersections);
+ * one warning lists what changed, Surface Features then shows the repaired surface, and
+ * its field data holds the counts (Repair*). When the repaired surface still fails the
+ * input checks, Surface Features holds its bare triangles so the user can find the
+ * offending elements the error names. Without RepairInput, errors about problems the
+ * repair fixes end with isotet::RepairHint. The input dataset is never modified.
+ *
  * Errors (invalid surface, meshing failure) are reported with vtkErrorMacro; the affected
  * outputs are left empty and RequestData still succeeds, so pipelines never crash.
  */
@@ -48,6 +57,7 @@ struct Criteria;
 struct SizeEstimate;
 struct MeshOptions;
 struct SurfaceInput;
+struct RepairReport;
 }
 #endif
 
@@ -116,6 +126,34 @@ public:
    */
   vtkSetClampMacro(FeatureAngle, double, 0.0, 180.0);
   vtkGetMacro(FeatureAngle, double);
+  ///@}
+
+  ///@{
+  /**
+   * Repair a copy of the input before meshing (see the class description). Default off:
+   * an invalid input is an error.
+   */
+  vtkSetMacro(RepairInput, bool);
+  vtkGetMacro(RepairInput, bool);
+  vtkBooleanMacro(RepairInput, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Repair Input merges vertices closer than this, in the input's units. Values <= 0 mean
+   * automatic: 1e-6 of the bounding-box diagonal.
+   */
+  vtkSetClampMacro(RepairTolerance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(RepairTolerance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Repair Input fills holes bounded by at most this many edges and refuses larger ones
+   * with an error. Default 20.
+   */
+  vtkSetClampMacro(MaxHoleEdges, int, 0, VTK_INT_MAX);
+  vtkGetMacro(MaxHoleEdges, int);
   ///@}
 
   ///@{
@@ -257,6 +295,9 @@ protected:
   bool PreserveTopology = false;
   bool ManifoldBoundary = false;
   double FeatureAngle = 60;
+  bool RepairInput = false;
+  double RepairTolerance = 0;
+  int MaxHoleEdges; // isotet::RepairOptions' default
   // Set by the constructor from isotet::MeshOptions' defaults.
   int MaxVertices;
   int MaxRounds;
@@ -280,8 +321,10 @@ protected:
 private:
 #ifndef __VTK_WRAP__
   /// The input as the core wants it; warns about what the conversion changed.
-  isotet::SurfaceInput ConvertSurface(
-    vtkPolyData* input, vtkDataArray* featureFlags, vtkDataArray* patchIds);
+  isotet::SurfaceInput ConvertSurface(vtkPolyData* input, vtkDataArray* featureFlags,
+    vtkDataArray* patchIds, bool& sharpEdgesDetected);
+  /// Repairs `surface` (a copy of the input) and warns once about what changed.
+  isotet::RepairReport RepairSurface(isotet::SurfaceInput& surface, bool sharpEdgesDetected);
   /// The criteria and options from the properties (sizing fields are added by the caller).
   isotet::Criteria MakeCriteria() const;
   isotet::MeshOptions MakeMeshOptions() const;

@@ -16,7 +16,8 @@
         Features" (the analysed input: triangles with PatchId, one polyline per crease with
         CreaseId, one vertex per feature vertex with FeatureKind 0 corner, 1 dart, 2 tip,
         3 cusp; each array is -1 on the other cell types; counts in field data). Surface
-        Features is filled even when meshing fails or is turned off.
+        Features is filled even when meshing fails or is turned off. With Repair Input, it
+        shows the repaired surface, the one that was meshed.
       </Documentation>
 
       <OutputPort name="Tetrahedra" index="0" id="port0" />
@@ -326,6 +327,55 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="RepairInput" label="Repair Input"
+        command="SetRepairInput" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Repair a copy of the input before meshing, with CGAL's Polygon Mesh Processing:
+          merge vertices closer than Repair Tolerance, remove degenerate and duplicated
+          triangles, orient each sheet consistently (closed outermost sheets outward), stitch
+          coincident borders, fill holes of at most Max Hole Edges edges, and resolve
+          self-intersections (two overlapping closed surfaces become their union). One
+          warning lists what changed; Surface Features then shows the repaired surface and
+          its field data holds the counts (Repair...). Sharp edges given as lines are kept
+          where both their endpoints survive; detected ones are detected again on the result.
+          When the repaired surface still fails a check, the error names it and Surface
+          Features holds the repaired triangles. The input itself is never modified. Off: an
+          invalid input is an error (ending with a hint to turn this on).
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="RepairTolerance" label="Repair Tolerance"
+        command="SetRepairTolerance" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Repair Input merges vertices closer than this distance, in the input's units.
+          0 means automatic: 1e-6 of the input's bounding-box diagonal.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="RepairInput" value="1" />
+        </Hints>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="MaxHoleEdges" label="Max Hole Edges"
+        command="SetMaxHoleEdges" number_of_elements="1" default_values="20">
+        <IntRangeDomain name="range" min="0" max="1000" />
+        <Documentation>
+          Repair Input fills holes bounded by at most this many edges; a larger hole is an
+          error that names one of its edges (an open surface is not guessed closed).
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="RepairInput" value="1" />
+        </Hints>
+      </IntVectorProperty>
+
+      <PropertyGroup label="Repair">
+        <Property name="RepairInput" />
+        <Property name="RepairTolerance" />
+        <Property name="MaxHoleEdges" />
+      </PropertyGroup>
       <PropertyGroup label="Sizing">
         <Property name="MaxEdgeLength" />
         <Property name="SizingArray" />

@@ -6,6 +6,7 @@
 
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
 #include "vtkCleanPolyData.h"
@@ -401,6 +402,9 @@ TEST(IsoTetMesherErrors, OpenSurfaceIsAnErrorWithEmptyOutputs)
   ASSERT_EQ(log.Errors.size(), 1u) << MessageLog::Join(log.Errors);
   EXPECT_TRUE(MessageLog::Contains(log.Errors, "Invalid input surface: open surface"))
     << log.Errors[0];
+  EXPECT_TRUE(MessageLog::Contains(log.Errors,
+    "; turn on Repair Input (isotet-mesh --repair) to let IsoTet fix this\n"))
+    << log.Errors[0];
   EXPECT_EQ(mesher->GetOutput()->GetNumberOfPoints(), 0);
   EXPECT_EQ(mesher->GetBoundaryOutput()->GetNumberOfCells(), 0);
   EXPECT_EQ(mesher->GetSurfaceFeaturesOutput()->GetNumberOfCells(), 0);
@@ -577,6 +581,9 @@ TEST(IsoTetMesherProperties, ParaViewXmlDefaultsAreTheFiltersDefaults)
     { "MaxRounds", { double(m->GetMaxRounds()) } },
     { "Seed", { double(m->GetSeed()) } },
     { "GenerateMesh", { double(m->GetGenerateMesh()) } },
+    { "RepairInput", { double(m->GetRepairInput()) } },
+    { "RepairTolerance", { m->GetRepairTolerance() } },
+    { "MaxHoleEdges", { double(m->GetMaxHoleEdges()) } },
   };
   for (const auto& [name, values] : filter)
     EXPECT_EQ(XmlDefaults(xml, name), values) << name;
@@ -955,4 +962,218 @@ TEST(IsoTetMesherOptimization, PerturbationOptionsReachTheCore)
   });
   EXPECT_EQ(FieldValue(noBound, "SliversFound"), 0);
   EXPECT_EQ(FieldValue(noBound, "PerturbationMoves"), 0);
+}
+
+namespace
+{
+
+/// Two unit cubes overlapping by 0.7 along each axis, each closed and outward: together
+/// they self-intersect. The union's volume is 2 - 0.7^3.
+vtkSmartPointer<vtkPolyData> OverlappingCubes()
+{
+  vtkNew<vtkPolyData> both;
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> polys;
+  for (double shift : { 0.0, 0.3 })
+  {
+    auto cube = ClosedCube();
+    const vtkIdType offset = points->GetNumberOfPoints();
+    for (vtkIdType i = 0; i < cube->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      cube->GetPoint(i, p);
+      points->InsertNextPoint(p[0] + shift, p[1] + shift, p[2] + shift);
+    }
+    auto it = vtk::TakeSmartPointer(cube->GetPolys()->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      vtkIdType npts;
+      const vtkIdType* pts;
+      it->GetCurrentCell(npts, pts);
+      polys->InsertNextCell(npts);
+      for (vtkIdType k = 0; k < npts; ++k)
+        polys->InsertCellPoint(pts[k] + offset);
+    }
+  }
+  both->SetPoints(points);
+  both->SetPolys(polys);
+  return both;
+}
+
+std::vector<double> Coordinates(vtkPolyData* data)
+{
+  std::vector<double> values;
+  for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    data->GetPoint(i, p);
+    values.insert(values.end(), p, p + 3);
+  }
+  return values;
+}
+
+std::vector<vtkIdType> Connectivity(vtkPolyData* data)
+{
+  std::vector<vtkIdType> ids;
+  for (vtkCellArray* cells : { data->GetVerts(), data->GetLines(), data->GetPolys(), data->GetStrips() })
+  {
+    auto it = vtk::TakeSmartPointer(cells->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      vtkIdType npts;
+      const vtkIdType* pts;
+      it->GetCurrentCell(npts, pts);
+      ids.push_back(npts);
+      ids.insert(ids.end(), pts, pts + npts);
+    }
+  }
+  return ids;
+}
+
+double TetVolume(vtkUnstructuredGrid* mesh)
+{
+  double volume = 0;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    double p[4][3];
+    vtkIdType npts;
+    const vtkIdType* pts;
+    mesh->GetCellPoints(c, npts, pts);
+    for (int k = 0; k < 4; ++k)
+      mesh->GetPoint(pts[k], p[k]);
+    double u[3], v[3], w[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      u[k] = p[1][k] - p[0][k];
+      v[k] = p[2][k] - p[0][k];
+      w[k] = p[3][k] - p[0][k];
+    }
+    volume += (u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
+                u[2] * (v[0] * w[1] - v[1] * w[0])) / 6.0;
+  }
+  return volume;
+}
+
+} // namespace
+
+TEST(IsoTetMesherRepair, OffByDefaultSelfIntersectionFailsWithTheHint)
+{
+  vtkNew<vtkIsoTetMesher> mesher;
+  EXPECT_FALSE(mesher->GetRepairInput());
+  MessageLog log(mesher);
+  AnalyseOnly(mesher, OverlappingCubes());
+  ASSERT_EQ(log.Errors.size(), 1u) << MessageLog::Join(log.Errors);
+  EXPECT_TRUE(MessageLog::Contains(log.Errors, "Invalid input surface: self-intersection: triangles "))
+    << log.Errors[0];
+  EXPECT_TRUE(MessageLog::Contains(log.Errors,
+    "intersect; turn on Repair Input (isotet-mesh --repair) to let IsoTet fix this\n"))
+    << log.Errors[0];
+}
+
+TEST(IsoTetMesherRepair, OverlappingCubesAreMeshedAsTheirUnionAndTheInputIsUntouched)
+{
+  auto input = OverlappingCubes();
+  const std::vector<double> pointsBefore = Coordinates(input);
+  const std::vector<vtkIdType> cellsBefore = Connectivity(input);
+  const vtkMTimeType timeBefore = input->GetMTime();
+
+  vtkNew<vtkIsoTetMesher> mesher;
+  MessageLog log(mesher);
+  mesher->SetInputData(input);
+  mesher->SetRepairInput(true);
+  mesher->SetMaxEdgeLength(0.25);
+  mesher->SetOptimizerToNone();
+  mesher->SetPerturbSlivers(false);
+  mesher->Update();
+  EXPECT_TRUE(log.Errors.empty()) << MessageLog::Join(log.Errors);
+  // One warning lists the changes (the input complex adds none for this surface).
+  ASSERT_EQ(log.Warnings.size(), 1u) << MessageLog::Join(log.Warnings);
+  EXPECT_TRUE(MessageLog::Contains(log.Warnings, "Repair Input changed the surface (24 triangles in"))
+    << log.Warnings[0];
+  EXPECT_TRUE(MessageLog::Contains(log.Warnings, "intersecting triangle pairs resolved "))
+    << log.Warnings[0];
+
+  vtkPolyData* features = mesher->GetSurfaceFeaturesOutput();
+  EXPECT_GT(FieldValue(features, "RepairIntersectionsResolved"), 0);
+  EXPECT_EQ(FieldValue(features, "RepairIntersectionsLeft"), 0);
+  EXPECT_EQ(FieldValue(features, "Components"), 1);
+  const double unionVolume = 2.0 - 0.7 * 0.7 * 0.7;
+  EXPECT_NEAR(TetVolume(mesher->GetOutput()), unionVolume, 0.01 * unionVolume);
+
+  EXPECT_EQ(Coordinates(input), pointsBefore);
+  EXPECT_EQ(Connectivity(input), cellsBefore);
+  EXPECT_EQ(input->GetMTime(), timeBefore);
+}
+
+TEST(IsoTetMesherRepair, ValidInputIsMeshedWithoutARepairWarning)
+{
+  vtkNew<vtkIsoTetMesher> mesher;
+  MessageLog log(mesher);
+  mesher->SetRepairInput(true);
+  AnalyseOnly(mesher, ClosedCube());
+  EXPECT_TRUE(log.Errors.empty()) << MessageLog::Join(log.Errors);
+  EXPECT_FALSE(MessageLog::Contains(log.Warnings, "Repair Input")) << MessageLog::Join(log.Warnings);
+  EXPECT_EQ(FieldValue(mesher->GetSurfaceFeaturesOutput(), "RepairVerticesMerged"), 0);
+  EXPECT_EQ(FieldValue(mesher->GetSurfaceFeaturesOutput(), "Creases"), 12);
+}
+
+TEST(IsoTetMesherRepair, CubeSourceFacesAreMergedAndTheFeatureAngleAppliesToTheResult)
+{
+  // vtkCubeSource's six faces share no points: an open surface, unless merged.
+  vtkNew<vtkCubeSource> cube;
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(cube->GetOutputPort());
+  triangles->Update();
+  vtkNew<vtkIsoTetMesher> mesher;
+  MessageLog log(mesher);
+  AnalyseOnly(mesher, triangles->GetOutput());
+  ASSERT_EQ(log.Errors.size(), 1u);
+  EXPECT_TRUE(MessageLog::Contains(log.Errors, "open surface")) << log.Errors[0];
+
+  log.Errors.clear();
+  mesher->SetRepairInput(true);
+  mesher->Update();
+  EXPECT_TRUE(log.Errors.empty()) << MessageLog::Join(log.Errors);
+  EXPECT_TRUE(MessageLog::Contains(log.Warnings, "vertices merged 16")) << MessageLog::Join(log.Warnings);
+  vtkPolyData* features = mesher->GetSurfaceFeaturesOutput();
+  EXPECT_EQ(FieldValue(features, "Points"), 8);
+  EXPECT_EQ(FieldValue(features, "Creases"), 12);
+  EXPECT_EQ(FieldValue(features, "Corners"), 8);
+}
+
+TEST(IsoTetMesherRepair, HoleTooLargeIsAnErrorNamingMaxHoleEdges)
+{
+  // The cube without its top (two triangles): a hole of four edges.
+  auto cube = ClosedCube();
+  vtkNew<vtkCellArray> polys;
+  auto it = vtk::TakeSmartPointer(cube->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType npts;
+    const vtkIdType* pts;
+    it->GetCurrentCell(npts, pts);
+    double z = 0;
+    for (vtkIdType k = 0; k < npts; ++k)
+      z += cube->GetPoint(pts[k])[2] / npts;
+    if (z < 0.49)
+      polys->InsertNextCell(npts, pts);
+  }
+  cube->SetPolys(polys);
+  vtkNew<vtkIsoTetMesher> mesher;
+  MessageLog log(mesher);
+  mesher->SetRepairInput(true);
+  mesher->SetMaxHoleEdges(3);
+  AnalyseOnly(mesher, cube);
+  ASSERT_EQ(log.Errors.size(), 1u) << MessageLog::Join(log.Errors);
+  EXPECT_TRUE(MessageLog::Contains(log.Errors,
+    "Invalid input surface, which Repair Input cannot fix: open surface: the hole along edge"))
+    << log.Errors[0];
+  EXPECT_TRUE(MessageLog::Contains(log.Errors, "has 4 boundary edges, more than the 3")) << log.Errors[0];
+  EXPECT_FALSE(MessageLog::Contains(log.Errors, "turn on Repair Input")) << log.Errors[0];
+
+  log.Errors.clear();
+  mesher->SetMaxHoleEdges(4);
+  mesher->Update();
+  EXPECT_TRUE(log.Errors.empty()) << MessageLog::Join(log.Errors);
+  EXPECT_EQ(FieldValue(mesher->GetSurfaceFeaturesOutput(), "RepairHolesFilled"), 1);
 }
