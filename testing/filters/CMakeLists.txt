@@ -3,6 +3,7 @@ add_executable(TestIsoTetMesher TestIsoTetMesher.cxx)
 target_link_libraries(TestIsoTetMesher PRIVATE
   IsoTet::Filters
   IsoTet::Core
+  IsoTetTestShapes
   VTK::CommonCore
   VTK::CommonDataModel
   VTK::FiltersCore
