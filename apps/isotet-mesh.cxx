@@ -691,7 +691,8 @@ int Run(int argc, char* argv[])
   vtkPolyData* features = mesher->GetSurfaceFeaturesOutput();
   if (features->GetNumberOfPoints() > 0)
   {
-    if (!printer.MeshingStarted())
+    // A repaired surface that failed the checks has no analysis, only its triangles.
+    if (!printer.MeshingStarted() && features->GetFieldData()->GetArray("Triangles"))
       PrintAnalysis(features);
     if (!args.features.empty())
     {

@@ -31,6 +31,8 @@ const char* toString(InputErrorKind kind)
     case InputErrorKind::SharpEdgeNotOnSurface: return "sharp edge not on the surface";
     case InputErrorKind::InvalidFeatureVertex: return "invalid feature vertex";
     case InputErrorKind::InvalidPatchIds: return "invalid patch ids";
+    case InputErrorKind::NearlyCoincidentFeatures: return "nearly coincident feature vertices";
+    case InputErrorKind::FoldedSurface: return "folded surface";
   }
   return "input error";
 }
@@ -102,8 +104,10 @@ public:
     collectSharpEdges();
     checkSelfIntersection();
     computeBounds();
+    checkFolds();
     findComponentsAndNesting();
     deriveFeatureVertices();
+    checkFeatureSpacing();
     chainCreases();
     numberPatches();
   }
@@ -305,6 +309,58 @@ private:
         first = false;
       }
     Out.Bounds = box;
+  }
+
+  /// Refinement resolves every feature it is given: two corners 1e-7 apart, or a wedge
+  /// of one degree, call for edges that small and the run does not end in useful time
+  /// (issue 12). Refused here, with numbers, instead.
+  static constexpr double MinFoldDegrees = 2.0;
+  static constexpr double MinFeatureSpacing = 1e-6; ///< of the bbox diagonal, Repair Input's tolerance
+
+  void checkFolds()
+  {
+    const double limit = -std::cos(MinFoldDegrees * std::acos(-1.0) / 180.0);
+    auto normal = [&](int f) {
+      const auto& t = Out.Triangles[f];
+      const Vec3 n = cross(Out.Points[t[1]] - Out.Points[t[0]], Out.Points[t[2]] - Out.Points[t[0]]);
+      return (1.0 / norm(n)) * n;
+    };
+    for (const Edge& e : EdgeOrder)
+    {
+      const auto& uses = EdgeFaces[e];
+      const double c = dot(normal(uses[0].face), normal(uses[1].face));
+      if (c < limit)
+      {
+        std::ostringstream s;
+        s << "triangles " << uses[0].face << " and " << uses[1].face << " meet at edge " << edgeName(e)
+          << " at a dihedral angle of " << std::acos(std::max(-1.0, -c)) * 180.0 / std::acos(-1.0)
+          << " degrees (or its complement to 360); IsoTet meshes angles of at least " << MinFoldDegrees
+          << " degrees";
+        fail(InputErrorKind::FoldedSurface, s.str());
+      }
+    }
+  }
+
+  void checkFeatureSpacing()
+  {
+    // Sorted by x, each feature vertex is compared with those within the bound in x.
+    const double bound = MinFeatureSpacing * Out.Bounds.diagonal();
+    std::vector<int> order;
+    for (const auto& f : Out.Features)
+      order.push_back(f.vertex);
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return Out.Points[a][0] < Out.Points[b][0]; });
+    for (size_t i = 0; i < order.size(); ++i)
+      for (size_t j = i + 1; j < order.size() && Out.Points[order[j]][0] - Out.Points[order[i]][0] <= bound; ++j)
+      {
+        const double d = distance(Out.Points[order[i]], Out.Points[order[j]]);
+        if (d <= bound)
+        {
+          std::ostringstream s;
+          s << "vertices " << std::min(order[i], order[j]) << " and " << std::max(order[i], order[j]) << " are "
+            << d << " apart, less than " << MinFeatureSpacing << " of the bounding-box diagonal";
+          fail(InputErrorKind::NearlyCoincidentFeatures, s.str());
+        }
+      }
   }
 
   double signedVolume(const std::vector<int>& triangles) const

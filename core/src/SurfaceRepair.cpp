@@ -41,6 +41,7 @@ bool isRepairable(InputErrorKind kind)
     case InputErrorKind::NonManifoldVertex:
     case InputErrorKind::InconsistentOrientation:
     case InputErrorKind::SelfIntersection:
+    case InputErrorKind::NearlyCoincidentFeatures: // the merge tolerance is the same bound
       return true;
     default:
       return false;
@@ -288,7 +289,8 @@ public:
     orientSoup();
     if (!buildMesh())
       return Report; // cannot happen after orient_polygon_soup; build() names the problem
-    markSharpEdges();
+    if (!Options.featureAngle)
+      markSharpEdges(); // else detected again on the result
     removeZeroAreaTriangles();
     orientByMajority();
     Report.bordersStitched = static_cast<int>(PMP::stitch_borders(M));

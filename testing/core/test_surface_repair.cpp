@@ -381,6 +381,8 @@ Outcome meshWithin(SurfaceInput s, bool repair)
     s.sharpEdges = detectSharpEdges(s.points, s.faces, 60);
     MeshOptions options;
     options.maxVertices = 20000; // a small-input bound, as a user would set one
+    options.optimizer = Optimizer::None;
+    options.perturbSlivers = false;
     out.mesh = generateMesh(InputComplex::build(s), Criteria{}, options);
   }
   catch (const std::exception& e)
@@ -393,32 +395,33 @@ Outcome meshWithin(SurfaceInput s, bool repair)
 
 } // namespace
 
-TEST(NearDegenerate, StepWithNearlyCoincidentVerticesEndsQuickly)
+TEST(NearDegenerate, StepWithNearlyCoincidentVerticesIsRefusedOrRepairedQuickly)
 {
-  for (bool repair : {false, true})
-  {
-    SCOPED_TRACE(repair ? "repaired" : "as given");
-    const Outcome o = meshWithin(nearlyCoincidentStep(1e-7), repair);
-    std::printf("step, %s: %.2f s, %zu tets, error '%s'\n", repair ? "repaired" : "as given", o.seconds,
-                o.mesh.tets.size(), o.error.c_str());
-    EXPECT_LT(o.seconds, 30.0);
-    EXPECT_TRUE(!o.error.empty() || !o.mesh.tets.empty());
-    if (o.error.empty())
-      expectValidMesh(o.mesh);
-  }
+  // As given: its corners 1e-7 apart are refused before meshing (refinement would chase
+  // them for minutes, then crash on a non-finite point: see the report of issue 12).
+  const Outcome given = meshWithin(nearlyCoincidentStep(1e-7), false);
+  EXPECT_LT(given.seconds, 5.0);
+  EXPECT_NE(given.error.find("nearly coincident feature vertices: vertices "), std::string::npos) << given.error;
+  EXPECT_TRUE(isRepairable(InputErrorKind::NearlyCoincidentFeatures));
+  // Repaired: the step's corners merge, and the rest meshes.
+  const Outcome repaired = meshWithin(nearlyCoincidentStep(1e-7), true);
+  EXPECT_LT(repaired.seconds, 30.0);
+  EXPECT_EQ(repaired.error, "");
+  EXPECT_FALSE(repaired.mesh.tets.empty());
+  expectValidMesh(repaired.mesh);
+  EXPECT_NEAR(meshVolume(repaired.mesh), 2.0, 0.01 * 2.0);
 }
 
-TEST(NearDegenerate, FlatWedgeEndsQuickly)
+TEST(NearDegenerate, FlatWedgeIsRefusedQuickly)
 {
   for (bool repair : {false, true})
   {
     SCOPED_TRACE(repair ? "repaired" : "as given");
+    // A wedge of 1.1 degrees: refinement ran past 160 s at 20000 vertices.
     const Outcome o = meshWithin(flatWedge(0.02), repair);
-    std::printf("wedge, %s: %.2f s, %zu tets, error '%s'\n", repair ? "repaired" : "as given", o.seconds,
-                o.mesh.tets.size(), o.error.c_str());
-    EXPECT_LT(o.seconds, 30.0);
-    EXPECT_TRUE(!o.error.empty() || !o.mesh.tets.empty());
-    if (o.error.empty())
-      expectValidMesh(o.mesh);
+    EXPECT_LT(o.seconds, 5.0);
+    EXPECT_NE(o.error.find("folded surface: triangles "), std::string::npos) << o.error;
+    EXPECT_NE(o.error.find("at a dihedral angle of 1.14"), std::string::npos) << o.error;
   }
+  EXPECT_FALSE(isRepairable(InputErrorKind::FoldedSurface));
 }

@@ -63,6 +63,39 @@ foreach(bad_case IN LISTS bad_cases)
     ARGS "${bad_dir}/${bad_file}" --analyze-only
     EXIT 1 STDERR "error: .*${bad_text}")
 endforeach()
+# Without --repair, every error about a problem the repair fixes ends with the hint; with
+# it, those files mesh (or, for an open sheet, fail with the repair's own message).
+set(repair_hint "turn on Repair Input \\(isotet-mesh --repair\\) to let IsoTet fix this")
+foreach(bad_file degenerate.off duplicated.off inconsistent.off missing_face.off open.off
+    nonmanifold_edge.off self_intersecting.off zero_area.off)
+  isotet_cli_test("hint.${bad_file}"
+    ARGS "${bad_dir}/${bad_file}" --analyze-only
+    EXIT 1 STDERR "^error: Invalid input surface: [^\n]*; ${repair_hint}$")
+endforeach()
+foreach(bad_file index_out_of_range.vtk nan.vtk sharp_edge_off_surface.vtk)
+  isotet_cli_test("no_hint.${bad_file}"
+    ARGS "${bad_dir}/${bad_file}" --analyze-only
+    EXIT 1 STDERR "^error: Invalid input surface: [^\n]*[a-z0-9)]$")
+endforeach()
+foreach(bad_file degenerate.off duplicated.off inconsistent.off missing_face.off zero_area.off)
+  isotet_cli_test("repair.${bad_file}"
+    ARGS "${bad_dir}/${bad_file}" --repair -o "${cli_out}/repaired-${bad_file}.vtu" --quiet
+      --optimizer none --no-perturb --features "${cli_out}/repaired-${bad_file}.vtp"
+    EXIT 0
+    STDOUT "^surface: points [0-9]+, triangles [0-9]+, [^\n]*components 1, cavities 0, subdomains 1\n.*mesh: vertices [1-9]"
+    FILE "${cli_out}/repaired-${bad_file}.vtp")
+endforeach()
+isotet_cli_test(repair_warning_lists_the_counts
+  ARGS "${bad_dir}/missing_face.off" --repair --analyze-only
+  EXIT 0
+  STDERR "^warning: Repair Input changed the surface \\(7 triangles in, 8 out\\): holes filled 1, triangles added in holes 1 \\(merge tolerance [0-9.e-]+\\)$")
+isotet_cli_test(repair_refuses_a_large_hole
+  ARGS "${bad_dir}/missing_face.off" --repair --max-hole-edges 2 --analyze-only
+  EXIT 1
+  STDERR "error: Invalid input surface, which Repair Input cannot fix: open surface: the hole along edge \\([0-9]+, [0-9]+\\) has 3 boundary edges, more than the 2 that Max Hole Edges")
+isotet_cli_test(repair_bad_tolerance
+  ARGS "${part_off}" --repair --repair-tolerance -1 --analyze-only
+  EXIT 1 STDERR "^error: --repair-tolerance expects a number in")
 isotet_cli_test(quads_are_triangulated
   ARGS "${bad_dir}/quads.off" --analyze-only
   EXIT 0

@@ -1,10 +1,12 @@
-// libFuzzer target over the whole input path: bytes -> OFF reader -> input complex
-// validation -> oracle -> a tiny meshing run under a small vertex bound.
+// libFuzzer target over the whole input path: bytes -> OFF reader -> (Repair Input, on
+// for inputs whose first byte is odd) -> input complex validation -> oracle -> a tiny
+// meshing run under a small vertex bound.
 // Any crash, leak, hang or uncaught exception other than the documented errors is a bug.
 #include "isotet/InputComplex.h"
 #include "isotet/Mesher.h"
 #include "isotet/SurfaceIO.h"
 #include "isotet/SurfaceOracle.h"
+#include "isotet/SurfaceRepair.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -29,6 +31,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   surface.sharpEdges = isotet::detectSharpEdges(surface.points, surface.faces, 60);
   try
   {
+    // Half the inputs go through the repair, as with isotet-mesh --repair (the first
+    // byte decides, so the fuzzer can steer it); its refusals are InputErrors.
+    if (size > 0 && (data[0] & 1))
+    {
+      isotet::RepairOptions repair;
+      repair.featureAngle = 60;
+      isotet::repairSurface(surface, repair);
+    }
     const isotet::InputComplex complex = isotet::InputComplex::build(surface);
     const isotet::SurfaceOracle oracle(complex);
     oracle.subdomainAt(complex.points()[complex.triangles()[0][0]]);

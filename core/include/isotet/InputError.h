@@ -23,6 +23,8 @@ enum class InputErrorKind
   SharpEdgeNotOnSurface,
   InvalidFeatureVertex,
   InvalidPatchIds,
+  NearlyCoincidentFeatures, ///< feature vertices closer than the mesher can separate
+  FoldedSurface,            ///< adjacent triangles nearly folded onto each other
 };
 
 /// Stable, human-readable name of an error kind ("open boundary", ...).
