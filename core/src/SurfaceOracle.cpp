@@ -13,7 +13,9 @@
 
 #include <algorithm>
 #include <iterator>
+#include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace isotet {
 
@@ -244,6 +246,13 @@ ClosestPoint closestIn(const TreeT& t, const Vec3& p, int feature)
 {
   if (t.shapes.empty())
     return {p, -1, -1, std::numeric_limits<double>::infinity()};
+  // The exact fallback of CGAL's distance predicates converts coordinates to GMP
+  // rationals, which aborts the process (SIGFPE) on NaN or infinity: refuse such a query
+  // with an error the caller can report instead (issue 12: near-degenerate inputs led
+  // the refinement to such points).
+  if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    throw std::runtime_error("a non-finite point reached the surface oracle: the input is too degenerate "
+                             "(nearly coincident or nearly flat parts) for the mesher");
   const auto [point, it] = t.tree.closest_point_and_primitive(toCgal(p));
   const Vec3 q = fromCgal(point);
   return {q, t.idOf(it), feature, distance(p, q)};

@@ -302,7 +302,26 @@ public:
     if (!Report.changed() && !MeshModified)
       return Report; // nothing to do: the input stays exactly as it was
     writeBack();
+    if (IntersectionsProcessed && !Options.secondPass)
+      mergeRoundingDuplicates();
     return Report;
+  }
+
+  /// Autorefinement rounds its exact intersection points to doubles: some land within
+  /// 1e-16 of an input vertex they should be. A second pass, without the intersection
+  /// step, merges them and removes what became degenerate.
+  void mergeRoundingDuplicates()
+  {
+    RepairOptions again = Options;
+    again.secondPass = true;
+    const RepairReport second = SurfaceRepairer(Surface, again).run();
+    Report.verticesMerged += second.verticesMerged;
+    Report.degenerateTrianglesRemoved += second.degenerateTrianglesRemoved;
+    Report.duplicateTrianglesRemoved += second.duplicateTrianglesRemoved;
+    Report.holesFilled += second.holesFilled;
+    Report.holeTrianglesAdded += second.holeTrianglesAdded;
+    Report.intersectionsLeft = second.intersectionsLeft;
+    Report.trianglesAfter = second.trianglesAfter;
   }
 
 private:
@@ -320,6 +339,7 @@ private:
   Mesh::Property_map<Mesh::Edge_index, bool> Sharp;
   std::vector<std::array<std::size_t, 2>> GivenSharp;
   bool MeshModified = false;
+  bool IntersectionsProcessed = false;
 
   double tolerance() const
   {
@@ -578,6 +598,12 @@ private:
     const int before = countIntersections();
     if (before == 0)
       return;
+    if (Options.secondPass)
+    {
+      Report.intersectionsLeft = before;
+      return;
+    }
+    IntersectionsProcessed = true;
     // Autorefinement decides what is inside from the orientation: only for closed sheets.
     if (CGAL::is_closed(M))
     {

@@ -247,6 +247,26 @@ TEST(SurfaceRepair, CavityKeepsItsInwardOrientation)
   EXPECT_EQ(InputComplex::build(copy).subdomainCount(), 1);
 }
 
+TEST(SurfaceRepair, CavityWithAFlippedFaceStaysACavity)
+{
+  // The cavity's top triangles come first and face the wrong way: orienting the sheet
+  // from them alone would turn the whole cavity into a sub-domain.
+  SurfaceInput inner = shapes::box({1, 1, 1}, {0, 0, 0}, 2, true);
+  std::stable_partition(inner.faces.begin(), inner.faces.end(), [&](const std::vector<int>& f) {
+    return std::all_of(f.begin(), f.end(), [&](int v) { return inner.points[v][2] == 0.5; });
+  });
+  for (int i = 0; i < 8; ++i)
+    std::swap(inner.faces[i][1], inner.faces[i][2]);
+  SurfaceInput s = shapes::cube(2.0);
+  shapes::append(s, inner);
+  RepairReport report;
+  const SurfaceInput r = repaired(s, report);
+  EXPECT_EQ(report.trianglesReoriented, 8) << report.summary();
+  const InputComplex complex = InputComplex::build(r);
+  EXPECT_EQ(complex.subdomainCount(), 1);
+  EXPECT_NEAR(shapes::enclosedVolume(r), 8.0 - 1.0, 1e-9);
+}
+
 TEST(SurfaceRepair, HoleLargerThanTheBoundIsRefused)
 {
   SurfaceInput s = shapes::cube(1.0, {0, 0, 0}, 2);

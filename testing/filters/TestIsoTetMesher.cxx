@@ -1163,3 +1163,27 @@ TEST(IsoTetMesherRepair, HoleTooLargeIsAnErrorNamingMaxHoleEdges)
   EXPECT_TRUE(log.Errors.empty()) << MessageLog::Join(log.Errors);
   EXPECT_EQ(FieldValue(mesher->GetSurfaceFeaturesOutput(), "RepairHolesFilled"), 1);
 }
+
+TEST(IsoTetMesherRepair, SpikedSurfaceEndsWithAMeshOrAnErrorNotACrash)
+{
+  // One corner pulled far out: before the oracle refused non-finite points, refinement
+  // of this repaired surface died of SIGFPE (a NaN vertex reaching GMP).
+  auto input = OverlappingCubes();
+  input->GetPoints()->SetPoint(0, 9, 9, 9);
+  vtkNew<vtkIsoTetMesher> mesher;
+  MessageLog log(mesher);
+  mesher->SetInputData(input);
+  mesher->SetRepairInput(true);
+  mesher->SetMaxEdgeLength(0.5);
+  mesher->SetOptimizerToNone();
+  mesher->SetPerturbSlivers(false);
+  const auto start = std::chrono::steady_clock::now();
+  mesher->Update();
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_LT(seconds, 30.0);
+  EXPECT_TRUE(!log.Errors.empty() || mesher->GetOutput()->GetNumberOfCells() > 0);
+  std::printf("spiked: %zu errors, %lld tets, %.2f s%s%s\n", log.Errors.size(),
+    static_cast<long long>(mesher->GetOutput()->GetNumberOfCells()), seconds,
+    log.Errors.empty() ? "" : ": ", log.Errors.empty() ? "" : log.Errors[0].c_str());
+}

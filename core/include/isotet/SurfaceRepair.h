@@ -21,6 +21,8 @@ struct RepairOptions
   /// as for an input without tagged sharp edges. Unset: the given sharp edges are carried
   /// over where both endpoints survive (split where a self-intersection is resolved).
   std::optional<double> featureAngle;
+  /// Internal: the pass after the self-intersection step (merges its rounding duplicates).
+  bool secondPass = false;
 };
 
 /// What the repair changed, in the order the steps run.
