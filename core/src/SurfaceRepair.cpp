@@ -19,6 +19,7 @@
 #include <CGAL/Polygon_mesh_processing/stitch_borders.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 #include <CGAL/Side_of_triangle_mesh.h>
+#include <CGAL/exceptions.h>
 
 #include <algorithm>
 #include <cmath>
@@ -26,7 +27,7 @@
 #include <numeric>
 #include <set>
 #include <sstream>
-#include <unordered_map>
+#include <stdexcept>
 
 namespace isotet {
 
@@ -725,7 +726,20 @@ private:
 
 RepairReport repairSurface(SurfaceInput& surface, const RepairOptions& options)
 {
-  return SurfaceRepairer(surface, options).run();
+  // CGAL reports the configurations a step cannot handle by throwing (preconditions,
+  // assertions): the input is left as it was and the caller gets a plain error.
+  SurfaceInput work = surface;
+  try
+  {
+    const RepairReport report = SurfaceRepairer(work, options).run();
+    surface = std::move(work);
+    return report;
+  }
+  catch (const CGAL::Failure_exception& e)
+  {
+    const std::string detail = e.message().empty() ? e.expression() : e.expression() + ": " + e.message();
+    throw std::runtime_error("Repair Input failed inside CGAL (" + detail + "); the input is left unrepaired");
+  }
 }
 
 } // namespace isotet

@@ -1,6 +1,6 @@
-// libFuzzer target over the whole input path: bytes -> OFF reader -> (Repair Input, on
-// for inputs whose first byte is odd) -> input complex validation -> oracle -> a tiny
-// meshing run under a small vertex bound.
+// libFuzzer target over the whole input path: bytes -> OFF reader -> (Repair Input, for
+// inputs of odd length) -> input complex validation -> oracle -> a tiny meshing run
+// under a small vertex bound.
 // Any crash, leak, hang or uncaught exception other than the documented errors is a bug.
 #include "isotet/InputComplex.h"
 #include "isotet/Mesher.h"
@@ -31,9 +31,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   surface.sharpEdges = isotet::detectSharpEdges(surface.points, surface.faces, 60);
   try
   {
-    // Half the inputs go through the repair, as with isotet-mesh --repair (the first
-    // byte decides, so the fuzzer can steer it); its refusals are InputErrors.
-    if (size > 0 && (data[0] & 1))
+    // About half the inputs go through the repair, as with isotet-mesh --repair (the
+    // length decides: a trailing space turns it on); its refusals are InputErrors, its
+    // CGAL failures runtime_errors.
+    if (size % 2 == 1)
     {
       isotet::RepairOptions repair;
       repair.featureAngle = 60;
