@@ -587,19 +587,39 @@ private:
     }
   }
 
-  int countIntersections() const
+  std::vector<std::pair<FaceIndex, FaceIndex>> intersectingPairs() const
   {
     std::vector<std::pair<FaceIndex, FaceIndex>> pairs;
     PMP::self_intersections(M, std::back_inserter(pairs));
-    return static_cast<int>(pairs.size());
+    return pairs;
+  }
+
+  int countIntersections() const { return static_cast<int>(intersectingPairs().size()); }
+
+  /// CGAL 5.5's autorefinement dereferences a null point (SIGSEGV, found by fuzzing) on
+  /// some overlaps of coplanar triangles: such pairs are left to the local remeshing.
+  bool anyCoplanar(const std::vector<std::pair<FaceIndex, FaceIndex>>& pairs) const
+  {
+    for (const auto& [f, g] : pairs)
+    {
+      std::vector<K::Point_3> p;
+      for (FaceIndex h : {f, g})
+        for (VertexIndex v : CGAL::vertices_around_face(M.halfedge(h), M))
+          p.push_back(M.point(v));
+      if (CGAL::coplanar(p[0], p[1], p[2], p[3]) && CGAL::coplanar(p[0], p[1], p[2], p[4]) &&
+          CGAL::coplanar(p[0], p[1], p[2], p[5]))
+        return true;
+    }
+    return false;
   }
 
   void resolveSelfIntersections()
   {
-    const int before = countIntersections();
+    const auto pairs = intersectingPairs();
+    const int before = static_cast<int>(pairs.size());
     if (before == 0)
       return;
-    if (Options.secondPass)
+    if (Options.secondPass || !Options.resolveSelfIntersections)
     {
       Report.intersectionsLeft = before;
       return;
@@ -613,17 +633,20 @@ private:
       // (e.g. "Non-handled triple intersection"): each starts from the mesh as it was.
       const Mesh before = M;
       bool fixed = false;
-      try
+      if (!anyCoplanar(pairs))
       {
-        PatchKeepingVisitor visitor;
-        visitor.patch = Patch;
-        visitor.flipped = Flipped;
-        fixed = PMP::experimental::autorefine_and_remove_self_intersections(
-                  M, CGAL::parameters::visitor(visitor).edge_is_constrained_map(Sharp)) ||
-                countIntersections() == 0;
-      }
-      catch (const std::exception&)
-      {
+        try
+        {
+          PatchKeepingVisitor visitor;
+          visitor.patch = Patch;
+          visitor.flipped = Flipped;
+          fixed = PMP::experimental::autorefine_and_remove_self_intersections(
+                    M, CGAL::parameters::visitor(visitor).edge_is_constrained_map(Sharp)) ||
+                  countIntersections() == 0;
+        }
+        catch (const std::exception&)
+        {
+        }
       }
       if (!fixed)
       {

@@ -4,12 +4,15 @@
 #include "TestShapes.h"
 #include "isotet/InputComplex.h"
 #include "isotet/Mesher.h"
+#include "isotet/SurfaceIO.h"
 #include "isotet/SurfaceRepair.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <sstream>
 
 using namespace isotet;
 using namespace isotet::testing;
@@ -444,4 +447,20 @@ TEST(NearDegenerate, FlatWedgeIsRefusedQuickly)
     EXPECT_NE(o.error.find("at a dihedral angle of 1.14"), std::string::npos) << o.error;
   }
   EXPECT_FALSE(isRepairable(InputErrorKind::FoldedSurface));
+}
+
+TEST(SurfaceRepair, CoplanarOverlapsDoNotReachTheAutorefinement)
+{
+  // The octahedron with its apex flattened into the equator plane, outside the square:
+  // its upper triangles overlap in one plane. CGAL 5.5's autorefinement died of SIGSEGV
+  // on it (found by fuzzing); the repair now ends, repaired or with the pairs left.
+  std::istringstream in(
+    "OFF\n6 8 0\n1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0.5 4.5 0\n0 0 -1\n3 0 2 4\n3 2 1 4\n3 1 3 4\n"
+    "3 3 0 4\n3 2 0 5\n3 1 2 5\n3 3 1 5\n3 0 3 5\n");
+  SurfaceInput s = readSurface(in, "off");
+  const RepairReport report = repairSurface(s, {});
+  EXPECT_TRUE(report.ran);
+  std::string message;
+  buildError(s, message);
+  std::printf("coplanar overlap: %s; then '%s'\n", report.summary().c_str(), message.c_str());
 }

@@ -21,6 +21,10 @@ struct RepairOptions
   /// as for an input without tagged sharp edges. Unset: the given sharp edges are carried
   /// over where both endpoints survive (split where a self-intersection is resolved).
   std::optional<double> featureAngle;
+  /// Resolve self-intersections. CGAL 5.5's autorefinement, which this step uses, crashes
+  /// (SIGSEGV) on some inputs fuzzing found (testing/fuzz/autorefine-crashes): the fuzz
+  /// target turns it off.
+  bool resolveSelfIntersections = true;
   /// Internal: the pass after the self-intersection step (merges its rounding duplicates).
   bool secondPass = false;
 };
@@ -58,8 +62,11 @@ struct RepairReport
 /// holes of at most maxHoleEdges edges; resolve self-intersections (autorefinement, then
 /// CGAL's local remeshing when that fails). When nothing needed repair, `surface` is left
 /// exactly as it was. Throws InputError (open surface) for a hole larger than
-/// maxHoleEdges. A surface that is still invalid afterwards is returned as it is:
-/// InputComplex::build names the check that fails.
+/// maxHoleEdges (the surface is then left as it was), and std::runtime_error when a CGAL
+/// step fails on a configuration it does not handle (likewise). A surface that is still
+/// invalid afterwards is returned as it is: InputComplex::build names the check that
+/// fails. (Zero-area triangles are removed on the oriented mesh, where an edge flip can
+/// remove them without opening a hole.)
 RepairReport repairSurface(SurfaceInput& surface, const RepairOptions& options = {});
 
 /// The hint ending every error about a problem repairSurface can fix, when it is off.
