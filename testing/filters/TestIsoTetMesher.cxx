@@ -1068,8 +1068,8 @@ TEST(IsoTetMesherRepair, OverlappingCubesAreMeshedAsTheirUnionAndTheInputIsUntou
   mesher->SetPerturbSlivers(false);
   mesher->Update();
   EXPECT_TRUE(log.Errors.empty()) << MessageLog::Join(log.Errors);
-  // One warning lists the changes. (The refinement may add one of its own: it stalls on
-  // this union, see the report of issue 12.)
+  // One warning lists the changes. (Other warnings are the refinement's: it stalled on
+  // this union while the autorefinement's rounding duplicates were left in.)
   EXPECT_EQ(std::count_if(log.Warnings.begin(), log.Warnings.end(),
               [](const std::string& w) { return w.find("Repair Input") != std::string::npos; }),
     1)
