@@ -127,6 +127,9 @@ bool SteinerPlacement::clearOfVertices(const SteinerCandidate& c, const std::vec
 
 bool SteinerPlacement::place(SteinerCandidate& c, std::vector<CellHandle>& region, unsigned claimed) const
 {
+  // The circumcenter of a (nearly) flat element can be non-finite: no cell contains it.
+  if (!std::isfinite(c.point.x() + c.point.y() + c.point.z()))
+    return false;
   std::vector<CellHandle> cells;
   {
     const Delaunay& tr = Rdt.triangulation();
@@ -281,7 +284,10 @@ BatchCounts insertBatch(Delaunay& tr, const std::vector<SteinerInsertion>& batch
   std::vector<std::pair<Point, int>> order;
   order.reserve(batch.size());
   for (size_t i = 0; i < batch.size(); ++i)
-    order.emplace_back(batch[i].point, static_cast<int>(i));
+    // A Steiner point of a (nearly) flat element can come out non-finite; CGAL would
+    // take it as a vertex, and every later query through it would fail. Never inserted.
+    if (std::isfinite(batch[i].point.x() + batch[i].point.y() + batch[i].point.z()))
+      order.emplace_back(batch[i].point, static_cast<int>(i));
   using Traits = CGAL::Spatial_sort_traits_adapter_3<Kernel, CGAL::First_of_pair_property_map<std::pair<Point, int>>>;
   CGAL::spatial_sort(order.begin(), order.end(), Traits());
 
