@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace isotet::detail {
 
@@ -127,9 +128,12 @@ bool SteinerPlacement::clearOfVertices(const SteinerCandidate& c, const std::vec
 
 bool SteinerPlacement::place(SteinerCandidate& c, std::vector<CellHandle>& region, unsigned claimed) const
 {
-  // The circumcenter of a (nearly) flat element can be non-finite: no cell contains it.
+  // The circumcenter of a flat element is not finite. Skipping it would leave the
+  // element bad and refinement circling it for the whole vertex budget: the input is too
+  // degenerate here (a spike, a near-coincident step), and the run says so.
   if (!std::isfinite(c.point.x() + c.point.y() + c.point.z()))
-    return false;
+    throw std::runtime_error("a Steiner point is not finite (a flat element): the input is too degenerate "
+                             "(nearly coincident or nearly flat parts) for the mesher");
   std::vector<CellHandle> cells;
   {
     const Delaunay& tr = Rdt.triangulation();
