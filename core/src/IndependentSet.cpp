@@ -15,7 +15,8 @@ namespace isotet::detail {
 
 // ---------------------------------------------------------------- Steiner placement
 
-bool SteinerPlacement::conflicts(const Point& p, CellHandle hint, std::vector<CellHandle>& cells) const
+bool SteinerPlacement::conflicts(const Point& p, CellHandle hint, std::vector<CellHandle>& cells,
+                                 unsigned claimed) const
 {
   const Delaunay& tr = Rdt.triangulation();
   Delaunay::Locate_type type;
@@ -23,7 +24,7 @@ bool SteinerPlacement::conflicts(const Point& p, CellHandle hint, std::vector<Ce
   const CellHandle c = tr.locate(p, type, li, lj, hint);
   if (type == Delaunay::VERTEX)
     return false;
-  return conflictsFrom(p, c, cells);
+  return conflictsFrom(p, c, cells, claimed);
 }
 
 bool SteinerPlacement::conflictsFrom(const Point& p, CellHandle start, std::vector<CellHandle>& cells,
@@ -135,17 +136,9 @@ bool SteinerPlacement::place(SteinerCandidate& c, std::vector<CellHandle>& regio
     throw std::runtime_error("a Steiner point is not finite (a flat element): the input is too degenerate "
                              "(nearly coincident or nearly flat parts) for the mesher");
   std::vector<CellHandle> cells;
-  {
-    const Delaunay& tr = Rdt.triangulation();
-    Delaunay::Locate_type type;
-    int li, lj;
-    const CellHandle start = tr.locate(c.point, type, li, lj, c.hint);
-    if (type == Delaunay::VERTEX)
-      return false;
-    // Most candidates at a batch's end are refused here, at the first claimed cell.
-    if (!conflictsFrom(c.point, start, cells, claimed))
-      return false;
-  }
+  // Most candidates at a batch's end are refused here, at the first claimed cell.
+  if (!conflicts(c.point, c.hint, cells, claimed))
+    return false;
   if (c.kind == VertexKind::Interior)
   {
     CellHandle on;
@@ -288,10 +281,7 @@ BatchCounts insertBatch(Delaunay& tr, const std::vector<SteinerInsertion>& batch
   std::vector<std::pair<Point, int>> order;
   order.reserve(batch.size());
   for (size_t i = 0; i < batch.size(); ++i)
-    // A Steiner point of a (nearly) flat element can come out non-finite; CGAL would
-    // take it as a vertex, and every later query through it would fail. Never inserted.
-    if (std::isfinite(batch[i].point.x() + batch[i].point.y() + batch[i].point.z()))
-      order.emplace_back(batch[i].point, static_cast<int>(i));
+    order.emplace_back(batch[i].point, static_cast<int>(i));
   using Traits = CGAL::Spatial_sort_traits_adapter_3<Kernel, CGAL::First_of_pair_property_map<std::pair<Point, int>>>;
   CGAL::spatial_sort(order.begin(), order.end(), Traits());
 

@@ -41,7 +41,8 @@ public:
   bool place(SteinerCandidate& c, std::vector<CellHandle>& region, unsigned claimed = 0) const;
 
 private:
-  bool conflicts(const Point& p, CellHandle hint, std::vector<CellHandle>& cells) const;
+  /// Locates p from `hint`; false when it is already a vertex, else conflictsFrom.
+  bool conflicts(const Point& p, CellHandle hint, std::vector<CellHandle>& cells, unsigned claimed = 0) const;
   /// The cells in conflict with p, from `start` (the cell containing p), in the order
   /// CGAL's find_conflicts gives them. With `claimed` non-zero, false as soon as one of
   /// them carries that stamp, before the rest of the region is searched.
