@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <optional>
+#include <stdexcept>
 
 namespace isotet::detail {
 
@@ -234,8 +237,21 @@ std::map<EdgeKey, EdgeRecord>::iterator RestrictedDelaunay::forget(std::map<Edge
 {
   if (it == Edges.end())
     return it;
+  if (Trial)
+    Trial->edges.push_back({it->first, it->second});
   countIncident(it->second, -1);
   return Edges.erase(it);
+}
+
+void RestrictedDelaunay::keepEdge(const EdgeKey& key, const EdgeRecord& record)
+{
+  const auto [it, added] = Edges.emplace(key, record);
+  if (Trial)
+    Trial->edges.push_back({key, added ? std::optional<EdgeRecord>() : std::optional<EdgeRecord>(it->second)});
+  if (added)
+    countIncident(record, +1);
+  else
+    it->second = record;
 }
 
 void RestrictedDelaunay::update()
@@ -403,10 +419,7 @@ void RestrictedDelaunay::recompute(const std::vector<CellHandle>& fresh)
     const EdgeKey& key = dirty[k].first;
     if (restricted[k])
     {
-      if (Edges.emplace(key, records[k]).second)
-        countIncident(records[k], +1);
-      else
-        Edges[key] = records[k];
+      keepEdge(key, records[k]);
     }
     else
       forget(Edges.find(key));
@@ -446,12 +459,12 @@ bool RestrictedDelaunay::starStaysDelaunay(VertexHandle v, const Point& p) const
   return true;
 }
 
-bool RestrictedDelaunay::moveVertex(VertexHandle v, const Point& p, VertexKind kind, int index,
-                                    std::vector<CellHandle>* touched)
+bool RestrictedDelaunay::relocate(VertexHandle v, const Point& p, VertexKind kind, int index,
+                                  std::vector<CellHandle>& fresh)
 {
   if (!std::isfinite(p.x() + p.y() + p.z()))
     return false;
-  std::vector<CellHandle> fresh;
+  const size_t first = fresh.size();
   if (starStaysDelaunay(v, p))
   {
     v->set_point(p);
@@ -462,22 +475,149 @@ bool RestrictedDelaunay::moveVertex(VertexHandle v, const Point& p, VertexKind k
   {
     const VertexHandle w = Tr.move_if_no_collision_and_give_new_cells(v, p, std::back_inserter(fresh));
     if (w != v)
+    {
+      fresh.resize(first);
       return false;
+    }
     // CGAL reports them in address order; creation order keeps runs reproducible.
-    std::sort(fresh.begin(), fresh.end(),
+    std::sort(fresh.begin() + first, fresh.end(),
               [](CellHandle a, CellHandle b) { return a->time_stamp() < b->time_stamp(); });
   }
   v->info().kind = kind;
   v->info().index = index;
   v->info().creaseDistance = -1;
   v->info().surfaceDistance = -1;
-  for (CellHandle c : fresh)
-    c->info().valid = false;
+  for (auto it = fresh.begin() + first; it != fresh.end(); ++it)
+    (*it)->info().valid = false;
+  return true;
+}
+
+bool RestrictedDelaunay::moveVertex(VertexHandle v, const Point& p, VertexKind kind, int index,
+                                    std::vector<CellHandle>* touched)
+{
+  std::vector<CellHandle> fresh;
+  if (!relocate(v, p, kind, index, fresh))
+    return false;
   recompute(fresh);
   if (touched)
     *touched = std::move(fresh);
   return true;
 }
+
+std::vector<CellHandle> RestrictedDelaunay::cellsDestroyedByMove(VertexHandle v, const Point& p) const
+{
+  // v's star and the cells whose circumsphere holds the new point (CGAL inserts it,
+  // then removes v); the new cells fill the same region. An in-place move keeps the
+  // star's cells but rewrites them all.
+  std::vector<CellHandle> region;
+  Tr.incident_cells(v, std::back_inserter(region));
+  Delaunay::Locate_type lt;
+  int li, lj;
+  const CellHandle start = Tr.locate(p, lt, li, lj, v->cell());
+  if (lt != Delaunay::VERTEX)
+    Tr.find_conflicts(p, start, CGAL::Emptyset_iterator(), std::back_inserter(region));
+  std::sort(region.begin(), region.end());
+  region.erase(std::unique(region.begin(), region.end()), region.end());
+  return region;
+}
+
+namespace {
+/// A cell's vertices as a key that does not depend on their order in the cell.
+std::array<const void*, 4> vertexSetOf(CellHandle c)
+{
+  std::array<const void*, 4> key{&*c->vertex(0), &*c->vertex(1), &*c->vertex(2), &*c->vertex(3)};
+  std::sort(key.begin(), key.end());
+  return key;
+}
+} // namespace
+
+bool RestrictedDelaunay::trialMove(VertexHandle v, const Point& p, VertexKind kind, int index,
+                                   const std::vector<CellHandle>& region, std::vector<CellHandle>* touched)
+{
+  if (Trial)
+    throw std::logic_error("RestrictedDelaunay::trialMove before the last trial was undone or kept");
+  auto trial = std::make_unique<TrialState>();
+  trial->vertex = v;
+  trial->from = v->point();
+  trial->kind = v->info().kind;
+  trial->index = v->info().index;
+  trial->creaseDistance = v->info().creaseDistance;
+  trial->surfaceDistance = v->info().surfaceDistance;
+  trial->cells.reserve(region.size());
+  for (CellHandle c : region)
+    trial->cells.push_back({vertexSetOf(c), {c->vertex(0), c->vertex(1), c->vertex(2), c->vertex(3)}, c->info()});
+  std::sort(trial->cells.begin(), trial->cells.end(),
+            [](const SavedCell& x, const SavedCell& y) { return x.key < y.key; });
+  Trial = std::move(trial);
+  const bool moved = moveVertex(v, p, kind, index, touched);
+  if (!moved)
+    Trial.reset();
+  return moved;
+}
+
+void RestrictedDelaunay::undoTrialMove()
+{
+  if (!Trial)
+    throw std::logic_error("RestrictedDelaunay::undoTrialMove without a trial move");
+  const std::unique_ptr<TrialState> trial = std::move(Trial);
+  const VertexHandle v = trial->vertex;
+  std::vector<CellHandle> fresh;
+  if (!relocate(v, trial->from, trial->kind, trial->index, fresh))
+    throw std::logic_error("RestrictedDelaunay::undoTrialMove: the old position is taken");
+  // Moving back rebuilds the triangulation the trial replaced (it is unique for the
+  // points): each cell takes back the records it had, at no oracle query. Should a tie
+  // make CGAL choose other cells, they are recomputed instead.
+  std::vector<const SavedCell*> saved(fresh.size(), nullptr);
+  for (size_t k = 0; k < fresh.size(); ++k)
+  {
+    const auto key = vertexSetOf(fresh[k]);
+    const auto it = std::lower_bound(trial->cells.begin(), trial->cells.end(), key,
+                                     [](const SavedCell& x, const auto& y) { return x.key < y; });
+    if (it == trial->cells.end() || it->key != key)
+    {
+      recompute(fresh); // the edges the trial changed are brought up to date there too
+      return;
+    }
+    saved[k] = &*it;
+  }
+  for (auto e = trial->edges.rbegin(); e != trial->edges.rend(); ++e)
+  {
+    const auto it = Edges.find(e->first);
+    if (it != Edges.end())
+    {
+      countIncident(it->second, -1);
+      Edges.erase(it);
+    }
+    if (e->second)
+    {
+      Edges.emplace(e->first, *e->second);
+      countIncident(*e->second, +1);
+    }
+  }
+  v->info().creaseDistance = trial->creaseDistance;
+  v->info().surfaceDistance = trial->surfaceDistance;
+  for (size_t k = 0; k < fresh.size(); ++k)
+  {
+    const CellHandle c = fresh[k];
+    const SavedCell& s = *saved[k];
+    std::array<FacetRecord, 4> facets;
+    for (int i = 0; i < 4; ++i)
+      facets[i] = s.info.facets[std::find(s.vertices.begin(), s.vertices.end(), c->vertex(i)) - s.vertices.begin()];
+    // The circumcenter too, as the records were computed from it (CGAL's computation
+    // depends on the order of the cell's vertices in its last bits, and the new cell
+    // may list them otherwise).
+    c->info() = s.info;
+    c->info().facets = facets;
+    // A neighbour outside the region holds the same facet: the trial overwrote its copy.
+    for (int i = 0; i < 4; ++i)
+    {
+      const CellHandle n = c->neighbor(i);
+      n->info().facets[n->index(c)] = facets[i];
+    }
+  }
+}
+
+void RestrictedDelaunay::keepTrialMove() { Trial.reset(); }
 
 void RestrictedDelaunay::invalidateStar(VertexHandle v)
 {

@@ -8,7 +8,10 @@
 #include "MesherTriangulation.h"
 #include "WorkerPool.h"
 
+#include <array>
 #include <map>
+#include <memory>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -63,6 +66,21 @@ public:
   /// cells recomputed (all alive on return).
   bool moveVertex(VertexHandle v, const Point& p, VertexKind kind, int index,
                   std::vector<CellHandle>* touched = nullptr);
+  /// Every cell a move of v to p destroys or rewrites, in address order.
+  std::vector<CellHandle> cellsDestroyedByMove(VertexHandle v, const Point& p) const;
+  /// A move to try (sliver perturbation): as moveVertex, keeping what it overwrites so
+  /// that undoTrialMove() can put the vertex back and restore the records as they were,
+  /// without an oracle query. (Recomputing them, as a move back did before, gives the
+  /// same records up to rounding: CGAL's circumcenter depends on the order of a cell's
+  /// vertices in its last bits.) `region` must hold every cell the move destroys
+  /// (cellsDestroyedByMove); the next trial, moveVertex or update() may follow only
+  /// after undoTrialMove() or keepTrialMove().
+  bool trialMove(VertexHandle v, const Point& p, VertexKind kind, int index, const std::vector<CellHandle>& region,
+                 std::vector<CellHandle>* touched);
+  /// Takes the last trial move back.
+  void undoTrialMove();
+  /// Keeps the last trial move.
+  void keepTrialMove();
   /// Moving v to p keeps its star's cells (each stays positive and locally Delaunay).
   bool starStaysDelaunay(VertexHandle v, const Point& p) const;
   /// Moves so far that set the point in place (the star stayed Delaunay, no new cells).
@@ -117,6 +135,9 @@ private:
   void cacheVertexDistances(const std::vector<CellHandle>& fresh, bool creases);
   /// The body of update() for a known list of new or invalidated cells (all alive).
   void recompute(const std::vector<CellHandle>& fresh);
+  /// The triangulation side of a move: appends the cells it created (or the star, set
+  /// in place) to `fresh`, marked invalid; false (nothing changed) if refused.
+  bool relocate(VertexHandle v, const Point& p, VertexKind kind, int index, std::vector<CellHandle>& fresh);
   void computeCell(CellHandle c);
   /// A radius around the cell's circumcenter that no surface point is inside (0 if none known).
   double surfaceFreeRadius(CellHandle c) const;
@@ -125,6 +146,8 @@ private:
   void restrictSeparatingFacets(const std::vector<CellHandle>& fresh);
   static constexpr int UnknownSubdomain = -1;
   void countIncident(const EdgeRecord& e, int change);
+  /// Stores a restricted edge's record (new or changed).
+  void keepEdge(const EdgeKey& key, const EdgeRecord& record);
   std::map<EdgeKey, EdgeRecord>::iterator forget(std::map<EdgeKey, EdgeRecord>::iterator it);
 
   Delaunay& Tr;
@@ -138,6 +161,26 @@ private:
   size_t NotedInsertions = 0;        ///< insertions among them
   size_t KnownVertices = 0;          ///< vertex count at the last update(); 0: never updated
   WorkerPool Pool;                   ///< one thread until setThreads
+  /// A trial move's undo information: the records of the cells it destroyed, keyed by
+  /// vertex set, and the crease edges its update changed, oldest first (no value: the
+  /// edge was not restricted).
+  struct SavedCell
+  {
+    std::array<const void*, 4> key;
+    std::array<VertexHandle, 4> vertices;
+    CellInfo info;
+  };
+  struct TrialState
+  {
+    VertexHandle vertex;
+    Point from;
+    VertexKind kind;
+    int index;
+    double creaseDistance, surfaceDistance;
+    std::vector<SavedCell> cells;
+    std::vector<std::pair<EdgeKey, std::optional<EdgeRecord>>> edges;
+  };
+  std::unique_ptr<TrialState> Trial;
 };
 
 } // namespace isotet::detail

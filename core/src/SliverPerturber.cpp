@@ -168,23 +168,6 @@ bool SliverPerturber::meetsCriteria(const std::vector<CellHandle>& cells) const
   return true;
 }
 
-std::vector<CellHandle> SliverPerturber::regionOfMove(VertexHandle v, const Point& to) const
-{
-  // The cells a move destroys: v's star and the cells whose circumsphere holds the new
-  // point (CGAL inserts it, then removes v). The new cells fill the same region.
-  const Delaunay& tr = Rdt.triangulation();
-  std::vector<CellHandle> region;
-  tr.incident_cells(v, std::back_inserter(region));
-  Delaunay::Locate_type lt;
-  int li, lj;
-  const CellHandle start = tr.locate(to, lt, li, lj, v->cell());
-  if (lt != Delaunay::VERTEX)
-    tr.find_conflicts(to, start, CGAL::Emptyset_iterator(), std::back_inserter(region));
-  std::sort(region.begin(), region.end());
-  region.erase(std::unique(region.begin(), region.end()), region.end());
-  return region;
-}
-
 bool SliverPerturber::previewRejects(VertexHandle v, const Vec3& to, const Quality& before) const
 {
   // When the star keeps its cells the move's outcome can be read off without moving:
@@ -220,10 +203,8 @@ bool SliverPerturber::tryMove(VertexHandle v, const VertexSupport& support, cons
   const Point from = v->point();
   if (to.point == from)
     return false;
-  const VertexKind fromKind = v->info().kind;
-  const int fromIndex = v->info().index;
 
-  const std::vector<CellHandle> region = regionOfMove(v, to.point);
+  const std::vector<CellHandle> region = Rdt.cellsDestroyedByMove(v, to.point);
   const Quality before = quality(region);
   {
     std::vector<CellHandle> star;
@@ -234,7 +215,7 @@ bool SliverPerturber::tryMove(VertexHandle v, const VertexSupport& support, cons
   const RestrictedState stateBefore = restrictedState(region);
 
   std::vector<CellHandle> touched;
-  if (!Rdt.moveVertex(v, to.point, to.kind, to.index, &touched))
+  if (!Rdt.trialMove(v, to.point, to.kind, to.index, region, &touched))
     return false;
   std::sort(touched.begin(), touched.end());
   const Quality after = quality(touched);
@@ -247,8 +228,11 @@ bool SliverPerturber::tryMove(VertexHandle v, const VertexSupport& support, cons
                      stateAfter.oneSided <= stateBefore.oneSided && stateAfter.edges == stateBefore.edges &&
                      (!Settings.keepCriteria || meetsCriteria(touched));
   if (better && valid)
+  {
+    Rdt.keepTrialMove();
     return true;
-  Rdt.moveVertex(v, from, fromKind, fromIndex);
+  }
+  Rdt.undoTrialMove();
   return false;
 }
 

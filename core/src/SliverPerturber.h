@@ -79,7 +79,6 @@ private:
   Quality quality(const std::vector<CellHandle>& cells) const;
   RestrictedState restrictedState(const std::vector<CellHandle>& cells) const;
   bool meetsCriteria(const std::vector<CellHandle>& cells) const;
-  std::vector<CellHandle> regionOfMove(VertexHandle v, const Point& to) const;
 
   RestrictedDelaunay& Rdt;
   const ResolvedCriteria& Criteria;

@@ -13,6 +13,7 @@
 #include "isotet/SurfaceOracle.h"
 
 #include <algorithm>
+#include <array>
 #include <random>
 #include <vector>
 
@@ -83,13 +84,25 @@ inline Mismatches compareWithFreshComputation(InternalMesh& m)
 {
   Mismatches out;
   const Delaunay& tr = m.tr;
+  // The records are checked against the cached circumcenters, and those against CGAL's
+  // for some order of the cell's vertices: its result depends on the order in its last
+  // bits, and an undone trial move restores a cell's records, circumcenter included, as
+  // they were computed for the same vertices in another cell.
+  auto cachedCenter = [](CellHandle c) { return c->info().circumcenter; };
+  auto isCircumcenterOf = [](const Point& center, CellHandle c) {
+    std::array<int, 4> order{0, 1, 2, 3};
+    do
+      if (CGAL::circumcenter(c->vertex(order[0])->point(), c->vertex(order[1])->point(),
+                             c->vertex(order[2])->point(), c->vertex(order[3])->point()) == center)
+        return true;
+    while (std::next_permutation(order.begin(), order.end()));
+    return false;
+  };
   for (auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c)
   {
-    const Point cc = CGAL::circumcenter(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(),
-                                        c->vertex(3)->point());
-    if (!c->info().valid || cc != c->info().circumcenter)
+    if (!c->info().valid || !isCircumcenterOf(cachedCenter(c), c))
       ++out.circumcenters;
-    if (m.oracle.subdomainAt(toVec(cc)) != c->info().subdomain)
+    if (m.oracle.subdomainAt(toVec(cachedCenter(c))) != c->info().subdomain)
       ++out.subdomains;
   }
   for (auto f = tr.finite_facets_begin(); f != tr.finite_facets_end(); ++f)
@@ -97,10 +110,7 @@ inline Mismatches compareWithFreshComputation(InternalMesh& m)
     const CellHandle c = f->first, n = c->neighbor(f->second);
     if (tr.is_infinite(c) || tr.is_infinite(n))
       continue;
-    const Point cc = CGAL::circumcenter(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(),
-                                        c->vertex(3)->point());
-    const Point nc = CGAL::circumcenter(n->vertex(0)->point(), n->vertex(1)->point(), n->vertex(2)->point(),
-                                        n->vertex(3)->point());
+    const Point cc = cachedCenter(c), nc = cachedCenter(n);
     const bool hits = !m.oracle.segmentIntersections(toVec(cc), toVec(nc)).empty();
     const bool separates = m.oracle.subdomainAt(toVec(cc)) != m.oracle.subdomainAt(toVec(nc));
     const FacetRecord& r = c->info().facets[f->second];

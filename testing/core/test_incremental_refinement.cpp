@@ -12,6 +12,10 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <limits>
+#include <map>
+
 namespace isotet::testing {
 namespace {
 
@@ -119,6 +123,117 @@ TEST(IncrementalRefinementCheck, UnnotedInsertionsAreFoundByAScan)
   insertBatch(m.tr, {{toPoint({0.1, 0.05, 0.2}), VertexKind::Interior, -1}}, m.nextId);
   m.rdt.update();
   EXPECT_EQ(m.rdt.scanningUpdates(), scansBefore + 1);
+  EXPECT_EQ(compareWithFreshComputation(m).total(), 0);
+}
+
+/// Every restricted record, keyed by vertex ids (no vertex is ever removed, so ids name
+/// the same points before and after moves): sub-domains, facet records by the vertex
+/// opposite, crease edges. Circumcenters are left out (their last bits follow CGAL's
+/// vertex order in the cell).
+struct RestrictedSnapshot
+{
+  struct FacetState
+  {
+    bool restricted;
+    int patch;
+    std::array<double, 3> surfacePoint;
+    bool operator==(const FacetState& o) const
+    {
+      return restricted == o.restricted && patch == o.patch && (!restricted || surfacePoint == o.surfacePoint);
+    }
+  };
+  std::map<std::array<int, 4>, std::pair<int, std::map<int, FacetState>>> cells;
+  std::map<EdgeKey, std::pair<int, std::array<double, 3>>> edges;
+  std::map<int, int> incidentEdges;
+  bool operator==(const RestrictedSnapshot& o) const
+  {
+    return cells == o.cells && edges == o.edges && incidentEdges == o.incidentEdges;
+  }
+};
+
+RestrictedSnapshot snapshot(const InternalMesh& m)
+{
+  RestrictedSnapshot s;
+  for (auto c = m.tr.all_cells_begin(); c != m.tr.all_cells_end(); ++c)
+  {
+    std::array<int, 4> key{};
+    std::map<int, RestrictedSnapshot::FacetState> facets;
+    for (int i = 0; i < 4; ++i)
+    {
+      key[i] = c->vertex(i)->info().id;
+      const FacetRecord& r = c->info().facets[i];
+      facets[key[i]] = {r.restricted, r.patch, {r.surfacePoint.x(), r.surfacePoint.y(), r.surfacePoint.z()}};
+    }
+    std::sort(key.begin(), key.end());
+    s.cells[key] = {c->info().subdomain, facets};
+  }
+  for (const auto& [key, e] : m.rdt.restrictedEdges())
+    s.edges[key] = {e.crease, {e.creasePoint.x(), e.creasePoint.y(), e.creasePoint.z()}};
+  for (auto v = m.tr.finite_vertices_begin(); v != m.tr.finite_vertices_end(); ++v)
+    s.incidentEdges[v->info().id] = v->info().restrictedEdges;
+  return s;
+}
+
+/// Interior and surface vertices, and for each a random displacement of a third of the
+/// distance to its nearest neighbour: most such moves change the triangulation.
+std::vector<std::pair<VertexHandle, Point>> someMoves(InternalMesh& m, size_t count, unsigned seed)
+{
+  std::mt19937 random(seed);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::vector<std::pair<VertexHandle, Point>> moves;
+  for (auto v = m.tr.finite_vertices_begin(); v != m.tr.finite_vertices_end() && moves.size() < count; ++v)
+  {
+    if (v->info().kind != VertexKind::Interior && v->info().kind != VertexKind::Surface)
+      continue;
+    std::vector<VertexHandle> adjacent;
+    m.tr.finite_adjacent_vertices(v, std::back_inserter(adjacent));
+    double nearest = std::numeric_limits<double>::infinity();
+    for (VertexHandle u : adjacent)
+      nearest = std::min(nearest, distance(toVec(u->point()), toVec(v->point())));
+    Vec3 d{gauss(random), gauss(random), gauss(random)};
+    d = (1.0 / norm(d)) * d;
+    moves.push_back({v, toPoint(toVec(v->point()) + (nearest / 3) * d)});
+  }
+  return moves;
+}
+
+TEST(TrialMoves, AnUndoneTrialLeavesEveryRecordAsItWas)
+{
+  InternalMesh m(shapes::cylinder(0.5, 2.0, 32, 8), 300, 0.3, 1, cylinderCriteria());
+  const PscMembership membership(m.complex);
+  refineInBatches(m, membership, 6, 1);
+  const RestrictedSnapshot before = snapshot(m);
+  ASSERT_FALSE(before.edges.empty()) << "the cylinder's creases should give restricted edges";
+  const long inPlaceBefore = m.rdt.inPlaceMoves();
+  int tried = 0;
+  for (const auto& [v, p] : someMoves(m, 150, 3))
+  {
+    const std::vector<CellHandle> region = m.rdt.cellsDestroyedByMove(v, p);
+    if (!m.rdt.trialMove(v, p, v->info().kind, v->info().index, region, nullptr))
+      continue;
+    ++tried;
+    m.rdt.undoTrialMove();
+  }
+  EXPECT_GT(tried, 100);
+  // Both kinds of move were undone: set in place, and re-triangulated (each trial and
+  // each undo counts once when in place).
+  const long inPlace = m.rdt.inPlaceMoves() - inPlaceBefore;
+  EXPECT_GT(inPlace, 0);
+  EXPECT_LT(inPlace, 2 * tried);
+  EXPECT_TRUE(snapshot(m) == before);
+  EXPECT_EQ(compareWithFreshComputation(m).total(), 0);
+}
+
+TEST(TrialMoves, AKeptTrialIsUpToDateAndTheSnapshotSeesIt)
+{
+  InternalMesh m(shapes::cylinder(0.5, 2.0, 32, 8), 300, 0.3, 1, cylinderCriteria());
+  const PscMembership membership(m.complex);
+  refineInBatches(m, membership, 6, 1);
+  const RestrictedSnapshot before = snapshot(m);
+  for (const auto& [v, p] : someMoves(m, 40, 5))
+    if (m.rdt.trialMove(v, p, v->info().kind, v->info().index, m.rdt.cellsDestroyedByMove(v, p), nullptr))
+      m.rdt.keepTrialMove();
+  EXPECT_FALSE(snapshot(m) == before); // the comparison above can fail
   EXPECT_EQ(compareWithFreshComputation(m).total(), 0);
 }
 
