@@ -49,9 +49,11 @@ void seedTriangulation(Delaunay& tr, const InputComplex& complex, int& nextId)
 }
 
 /// Final optimization rounds (each followed by refinement of what it broke), and
-/// perturbation rounds (each followed by refinement of what the global checks find).
+/// perturbation attempts (each followed by refinement of what the global checks find
+/// and of the slivers left): the first ones may break criteria, the others keep them.
 constexpr int FinalOptimizationRepeats = 3;
-constexpr int PerturbationRepeats = 3;
+constexpr int LoosePerturbationAttempts = 2;
+constexpr int PerturbationRepeats = LoosePerturbationAttempts + 3;
 /// The final optimization stops once no vertex moves more than this fraction of its sizing.
 constexpr double SettledMove = 0.01;
 
@@ -97,10 +99,13 @@ public:
   }
 
   /// Refines until the criteria hold, with `passes` optimizer passes after each batch;
-  /// progress fractions are mapped into [from, to].
-  Stop refine(const ResolvedCriteria& criteria, int passes, const std::string& phase, double from, double to)
+  /// progress fractions are mapped into [from, to]. The first batch also takes `slivers`
+  /// (mesh tets, as vertex quadruples) that still exist, as bad tets.
+  Stop refine(const ResolvedCriteria& criteria, int passes, const std::string& phase, double from, double to,
+              const std::vector<std::array<VertexHandle, 4>>& slivers = {})
   {
     size_t mostBad = 0;
+    bool firstBatch = true;
     const unsigned token = ++CriteriaToken; // this call's criteria: cached badness is for them
     while (true)
     {
@@ -112,7 +117,10 @@ public:
       };
       Rdt.update();
       time(Stats.secondsUpdate);
-      const BadElements bad = findBadElements(Rdt, criteria, Membership, token);
+      BadElements bad = findBadElements(Rdt, criteria, Membership, token);
+      if (firstBatch)
+        addSlivers(slivers, bad);
+      firstBatch = false;
       time(Stats.secondsBadElements);
       Stats.remainingBadElements = static_cast<int>(bad.count());
       if (bad.empty())
@@ -172,6 +180,20 @@ public:
         break;
     }
     Stats.secondsOptimization += secondsSince(start);
+  }
+
+  /// Slivers among the bad tets, after the others, in the order given (unless already bad).
+  void addSlivers(const std::vector<std::array<VertexHandle, 4>>& slivers, BadElements& bad) const
+  {
+    for (const auto& s : slivers)
+    {
+      CellHandle c;
+      int i0, i1, i2, i3;
+      if (!Tr.is_cell(s[0], s[1], s[2], s[3], c, i0, i1, i2, i3) || !isMeshTet(c) ||
+          std::any_of(bad.tets.begin(), bad.tets.end(), [&](const BadTet& t) { return t.cell == c; }))
+        continue;
+      bad.tets.push_back({c, 1.0});
+    }
   }
 
   /// The sizing as optimization left it, for the perturbation's step lengths.
@@ -469,7 +491,7 @@ TetMesh meshInCanonicalFrame(const InputComplex& complex, const Criteria& criter
     {
       if (monitor)
         monitor->progress("perturbation", attempt, 0.8);
-      settings.keepCriteria = attempt + 1 == PerturbationRepeats;
+      settings.keepCriteria = attempt >= LoosePerturbationAttempts;
       SliverPerturber perturber(rdt, target, settings);
       const PerturbationReport report = perturber.run(monitor);
       if (attempt == 0)
@@ -479,11 +501,19 @@ TetMesh meshInCanonicalFrame(const InputComplex& complex, const Criteria& criter
       // Most slivers that resist sit where the surface is at its approximation bound:
       // the first attempts may break a criterion locally (never the restricted
       // topology), refinement (without optimization) repairs it, and the new slivers are
-      // perturbed again; the last attempt keeps every criterion. The disk condition and
-      // the topology test are global, so they are checked here too.
-      if (findBadElements(rdt, target, membership).empty())
+      // perturbed again; the later attempts keep every criterion. The disk condition and
+      // the topology test are global, so they are checked here too. Slivers no move
+      // removed are refined away before the next attempt: each joins the first batch as
+      // a bad tet, its circumcenter placed as any bad tet's (where that point would
+      // encroach the surface or a crease, the element encroached is refined instead).
+      const bool last = attempt + 1 == PerturbationRepeats;
+      std::vector<std::array<VertexHandle, 4>> resisting;
+      if (!last && settings.maxRounds > 0) // no rounds: the slivers are left as they are
+        for (CellHandle c : findSlivers(tr, options.sliverBound))
+          resisting.push_back({c->vertex(0), c->vertex(1), c->vertex(2), c->vertex(3)});
+      if (resisting.empty() && findBadElements(rdt, target, membership).empty())
         break;
-      goOn = reportStop(loop.refine(target, 0, "refinement", 0.8, 0.9), options, monitor, stats);
+      goOn = reportStop(loop.refine(target, 0, "refinement", 0.8, 0.9, resisting), options, monitor, stats);
       if (!goOn)
         break;
       stats.sliversLeft = static_cast<int>(findSlivers(tr, options.sliverBound).size());

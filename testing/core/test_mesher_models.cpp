@@ -100,16 +100,16 @@ TEST(MesherModels, PartEndsWithNoTetUnderTheSliverBound)
   expectGoodMesh("part", r, MeshOptions{}.sliverBound);
 }
 
-TEST(MesherModels, ElephantReportsTheSliversItKeeps)
+TEST(MesherModels, ElephantEndsWithNoTetUnderTheSliverBound)
 {
-  // Known shortfall: on the elephant (150 feature vertices on its thin trunk, tusks and
-  // eyes; a surface at its approximation bound) perturbation leaves a few tets under the
-  // 20-degree bound (1, at 19.1 degrees, when measured). The angle asserted here is that
-  // measured level, as a guard, not the goal; the summary must report them.
+  // The elephant (150 feature vertices on its thin trunk, tusks and eyes; a surface at
+  // its approximation bound) keeps a few slivers no perturbation move removes; they are
+  // refined away between attempts (without that, 3 were left here, the worst at 18.3
+  // degrees, and 1-5 at 11.8-18.5 degrees at nearby sizes).
   // Its thin, curved legs and trunk lose volume to any inscribed surface at eps = 0.2%:
   // refinement alone measured -1.33%, this pipeline -1.70%.
   const ModelRun r("elephant");
-  expectGoodMesh("elephant", r, 19.0, 0.025);
+  expectGoodMesh("elephant", r, MeshOptions{}.sliverBound, 0.025);
 }
 
 TEST(MesherModels, PartWithFinerCriteriaAndAManifoldBoundary)
