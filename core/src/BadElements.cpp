@@ -1,5 +1,7 @@
 #include "BadElements.h"
 
+#include "RobustCircumcenter.h"
+
 #include "RestrictedDelaunay.h"
 
 #include <algorithm>
@@ -292,7 +294,7 @@ double facetBadness(const CellHandle& c, int i, const ResolvedCriteria& criteria
 {
   const auto v = facetVertices(c, i);
   const std::array<Vec3, 3> p{toVec(v[0]->point()), toVec(v[1]->point()), toVec(v[2]->point())};
-  const Vec3 center = toVec(CGAL::circumcenter(v[0]->point(), v[1]->point(), v[2]->point()));
+  const Vec3 center = toVec(robustCircumcenter(v[0]->point(), v[1]->point(), v[2]->point()));
   const Vec3 hit = toVec(c->info().facets[i].surfacePoint);
   const double e = distance(center, hit);
   if (error)

@@ -56,6 +56,34 @@ std::vector<InitialSample> farCorners(const InputComplex& complex)
   return corners;
 }
 
+std::vector<InitialSample> patchSamples(const InputComplex& complex, int patch, int count)
+{
+  std::vector<int> tris;
+  for (size_t t = 0; t < complex.triangles().size(); ++t)
+    if (complex.trianglePatches()[t] == patch)
+      tris.push_back(static_cast<int>(t));
+  std::vector<InitialSample> samples;
+  // Farthest-point sampling over the centroids, starting from the patch's first one.
+  std::vector<double> nearest(tris.size(), std::numeric_limits<double>::infinity());
+  size_t pick = 0;
+  for (int k = 0; k < count && k < static_cast<int>(tris.size()); ++k)
+  {
+    const Vec3 chosen = centroid(complex, tris[pick]);
+    samples.push_back({chosen, VertexKind::Surface, patch});
+    size_t farthest = 0;
+    for (size_t i = 0; i < tris.size(); ++i)
+    {
+      nearest[i] = std::min(nearest[i], distance(centroid(complex, tris[i]), chosen));
+      if (nearest[i] > nearest[farthest])
+        farthest = i;
+    }
+    if (nearest[farthest] <= 0)
+      break;
+    pick = farthest;
+  }
+  return samples;
+}
+
 std::vector<InitialSample> complexSamples(const InputComplex& complex, int samplesPerPatch)
 {
   std::vector<InitialSample> samples;
@@ -83,33 +111,9 @@ std::vector<InitialSample> complexSamples(const InputComplex& complex, int sampl
     }
   }
 
-  std::vector<std::vector<int>> patchTriangles(complex.patchCount());
-  for (size_t t = 0; t < complex.triangles().size(); ++t)
-    patchTriangles[complex.trianglePatches()[t]].push_back(static_cast<int>(t));
   for (int patch = 0; patch < complex.patchCount(); ++patch)
-  {
-    const auto& tris = patchTriangles[patch];
-    if (tris.empty())
-      continue;
-    // Farthest-point sampling over the centroids, starting from the patch's first one.
-    std::vector<double> nearest(tris.size(), std::numeric_limits<double>::infinity());
-    size_t pick = 0;
-    for (int k = 0; k < samplesPerPatch && k < static_cast<int>(tris.size()); ++k)
-    {
-      const Vec3 chosen = centroid(complex, tris[pick]);
-      add(chosen, VertexKind::Surface, patch);
-      size_t farthest = 0;
-      for (size_t i = 0; i < tris.size(); ++i)
-      {
-        nearest[i] = std::min(nearest[i], distance(centroid(complex, tris[i]), chosen));
-        if (nearest[i] > nearest[farthest])
-          farthest = i;
-      }
-      if (nearest[farthest] <= 0)
-        break;
-      pick = farthest;
-    }
-  }
+    for (const InitialSample& p : patchSamples(complex, patch, samplesPerPatch))
+      add(p.point, p.kind, p.index);
   return samples;
 }
 

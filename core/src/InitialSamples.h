@@ -30,4 +30,8 @@ std::vector<InitialSample> farCorners(const InputComplex& complex);
 /// centroids (farthest-point sampling). Coinciding samples are kept once.
 std::vector<InitialSample> complexSamples(const InputComplex& complex, int samplesPerPatch = 4);
 
+/// The first `count` centroids of a farthest-point sampling of one patch's triangles
+/// (fewer if it has fewer triangles); the first k of them do not depend on `count`.
+std::vector<InitialSample> patchSamples(const InputComplex& complex, int patch, int count);
+
 } // namespace isotet::detail

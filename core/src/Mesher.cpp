@@ -48,6 +48,40 @@ void seedTriangulation(Delaunay& tr, const InputComplex& complex, int& nextId)
   insertBatch(tr, points, nextId);
 }
 
+/// A patch that no restricted facet reaches is never refined: four samples on a torus
+/// lie around its hole, and each Voronoi face between them holds a whole cross-section
+/// of the tube without one of its edges crossing it. Such patches get four times as many
+/// samples, again and again, until a restricted facet reaches each or it has a sample
+/// on every triangle. Where every patch is reached already, nothing changes.
+void seedUnreachedPatches(RestrictedDelaunay& rdt, const InputComplex& complex, int& nextId)
+{
+  std::vector<int> counts(complex.patchCount(), 4); // complexSamples' own count
+  while (true)
+  {
+    rdt.update();
+    std::vector<char> reached(complex.patchCount(), 0);
+    for (const Facet& f : rdt.restrictedFacets())
+    {
+      const int patch = f.first->info().facets[f.second].patch;
+      if (patch >= 0 && patch < complex.patchCount())
+        reached[patch] = 1;
+    }
+    std::vector<SteinerInsertion> batch;
+    for (int patch = 0; patch < complex.patchCount(); ++patch)
+    {
+      if (reached[patch])
+        continue;
+      const std::vector<InitialSample> more = patchSamples(complex, patch, 4 * counts[patch]);
+      for (size_t k = static_cast<size_t>(counts[patch]); k < more.size(); ++k)
+        batch.push_back({toPoint(more[k].point), more[k].kind, more[k].index});
+      counts[patch] *= 4;
+    }
+    if (batch.empty())
+      return;
+    insertBatch(rdt, batch, nextId);
+  }
+}
+
 /// Final optimization rounds (each followed by refinement of what it broke), and
 /// perturbation attempts (each followed by refinement of what the global checks find
 /// and of the slivers left): the first ones may break criteria, the others keep them.
@@ -445,6 +479,7 @@ TetMesh meshInCanonicalFrame(const InputComplex& complex, const Criteria& criter
   stats.initialVertices = static_cast<int>(tr.number_of_vertices()) - 8;
   RestrictedDelaunay rdt(tr, oracle, complex);
   rdt.setThreads(options.threads);
+  seedUnreachedPatches(rdt, complex, nextId);
   RefinementLoop loop(tr, rdt, membership, options, target, monitor, stats, nextId);
   const int passes = options.optimizationIterations;
   auto optimizerSeconds = [&] { return stats.secondsOptimization; };

@@ -1,5 +1,7 @@
 #include "RestrictedDelaunay.h"
 
+#include "RobustCircumcenter.h"
+
 #include "isotet/SurfaceOracle.h"
 
 #include <algorithm>
@@ -59,8 +61,8 @@ void RestrictedDelaunay::computeCell(CellHandle c)
     info.subdomain = 0;
     return;
   }
-  info.circumcenter = CGAL::circumcenter(c->vertex(0)->point(), c->vertex(1)->point(),
-                                         c->vertex(2)->point(), c->vertex(3)->point());
+  info.circumcenter = robustCircumcenter(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(),
+                                         c->vertex(3)->point());
   info.subdomain = UnknownSubdomain; // resolveSubdomains decides, after the facets
 }
 
@@ -119,7 +121,7 @@ void RestrictedDelaunay::restrictSeparatingFacets(const std::vector<CellHandle>&
       // sub-domains decided by separate ray casts around a grazing dual edge): the facet
       // still separates them.
       const auto v = facetVertices(c, i);
-      Vec3 center = toVec(CGAL::circumcenter(v[0]->point(), v[1]->point(), v[2]->point()));
+      Vec3 center = toVec(robustCircumcenter(v[0]->point(), v[1]->point(), v[2]->point()));
       // Three (nearly) collinear vertices, as moves on thin plates make: no circumcenter.
       if (!std::isfinite(center[0] + center[1] + center[2]))
         center = (1.0 / 3.0) * (toVec(v[0]->point()) + toVec(v[1]->point()) + toVec(v[2]->point()));
@@ -143,7 +145,7 @@ void RestrictedDelaunay::computeFacet(CellHandle c, int i)
     const Point& a = v[0]->point();
     const Point& b = v[1]->point();
     const Point& d = v[2]->point();
-    const Vec3 center = toVec(CGAL::circumcenter(a, b, d));
+    const Vec3 center = toVec(robustCircumcenter(a, b, d));
     std::vector<SurfaceHit> hits;
     const bool cInfinite = Tr.is_infinite(c), nInfinite = Tr.is_infinite(n);
     if (!cInfinite && !nInfinite)

@@ -49,6 +49,8 @@ if(TARGET VTK::IOXML)
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare.sh --no-build --build-dir ${CMAKE_BINARY_DIR}
         --out ${CMAKE_CURRENT_BINARY_DIR}/compare-ci --figures ${CMAKE_CURRENT_BINARY_DIR}/compare-ci/figures
         --size 0.08 --check ${ISOTET_DATA_DIR}/part.off)
-    set_tests_properties(bench.compare_part PROPERTIES LABELS bench TIMEOUT 900)
+    # Its figures render through X like the GUI tests under xvfb-run: measured, pvbatch
+    # aborted creating its window when they ran at the same time.
+    set_tests_properties(bench.compare_part PROPERTIES LABELS bench TIMEOUT 900 RESOURCE_LOCK x_display)
   endif()
 endif()

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 using namespace isotet;
@@ -204,4 +205,42 @@ TEST(MesherShapes, NestedSheetsGiveTwoSubdomains)
   const double innerMeshed = std::min(volume[1], volume[2]), shellMeshed = std::max(volume[1], volume[2]);
   EXPECT_NEAR(innerMeshed, inner, 0.01 * inner);
   EXPECT_NEAR(shellMeshed, outer - inner, 0.01 * (outer - inner));
+}
+
+/// The full pipeline's promises on a generated shape: a valid mesh of the shape's volume
+/// whose worst tet meets the sliver bound.
+void expectWholeGoodMesh(const char* name, const SurfaceInput& input, double size)
+{
+  const InputComplex complex = InputComplex::build(input);
+  Criteria criteria;
+  criteria.maxEdgeLength = size * complex.bounds().diagonal();
+  criteria.approximationError = 0.002 * complex.bounds().diagonal();
+  const TetMesh m = generateMesh(complex, criteria, MeshOptions{});
+  printSummary(name, m);
+  expectValidMesh(m);
+  EXPECT_EQ(m.stats.remainingBadElements, 0);
+  const double volume = shapes::enclosedVolume(input);
+  EXPECT_NEAR(meshVolume(m), volume, 0.02 * volume);
+  EXPECT_GE(worstMinDihedral(m), MeshOptions{}.sliverBound);
+}
+
+TEST(MesherShapes, TorusIsMeshedWhole)
+{
+  // Four samples around the hole reach no part of the tube with a Voronoi edge: the
+  // mesher used to stop at once with no tet ("the mesher produced no tetrahedra").
+  expectWholeGoodMesh("torus", shapes::torus(), 0.05);
+}
+
+TEST(MesherShapes, WedgeWithASlantedSideIsMeshed)
+{
+  // Points of the slanted side are coplanar up to rounding: the double circumcenter of a
+  // cell among them was not finite, and the run ended with "a Steiner point is not
+  // finite" before circumcenters were recomputed exactly in that case.
+  // Written to a file with 9 decimals, as an OFF exporter would: the slanted side's
+  // points are then coplanar up to 1e-9, cells among them nearly flat.
+  SurfaceInput input = shapes::wedgePrism(35, 0.8, 6, 5);
+  for (Vec3& p : input.points)
+    for (double& x : p)
+      x = std::round(x * 1e9) / 1e9;
+  expectWholeGoodMesh("wedge", input, 0.05);
 }

@@ -85,6 +85,7 @@ if(ISOTET_PARAVIEW AND ISOTET_XVFB_RUN)
       "${ISOTET_PARAVIEW}" "--script=${CMAKE_CURRENT_SOURCE_DIR}/TestIsoTetGui.py" --exit)
   set_tests_properties(python.gui PROPERTIES
     LABELS "python;gui"
+    RESOURCE_LOCK x_display
     ENVIRONMENT "ISOTET_PLUGIN=${ISOTET_PLUGIN_FILE};ISOTET_SCREENSHOT=${CMAKE_CURRENT_BINARY_DIR}/isotet-gui.png"
     PASS_REGULAR_EXPRESSION "IsoTet GUI: [1-9][0-9]* tets rendered"
     FAIL_REGULAR_EXPRESSION "${fail_on_errors}")
@@ -95,6 +96,7 @@ if(ISOTET_PARAVIEW AND ISOTET_XVFB_RUN)
       "${ISOTET_PARAVIEW}" "--script=${CMAKE_CURRENT_SOURCE_DIR}/TestIsoTetGui.py" --exit)
   set_tests_properties(python.gui_quality_dock PROPERTIES
     LABELS "python;gui"
+    RESOURCE_LOCK x_display
     TIMEOUT 300
     ENVIRONMENT "ISOTET_PLUGIN=${ISOTET_PLUGIN_FILE};ISOTET_SCREENSHOT=${CMAKE_CURRENT_BINARY_DIR}/isotet-gui-dock.png;ISOTET_QUALITY_DOCK_TRACE=1"
     PASS_REGULAR_EXPRESSION "IsoTet Quality dock: all [1-9][0-9]* tets binned, [1-9][0-9]* statistics"

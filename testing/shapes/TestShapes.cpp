@@ -151,6 +151,67 @@ SurfaceInput cylinder(double radius, double height, int segments, int rings)
   return s;
 }
 
+SurfaceInput torus(double R, double r, int segments, int tubeSegments)
+{
+  SurfaceInput s;
+  const double pi = std::acos(-1.0);
+  auto vertex = [&](int i, int j) { return (i % segments) * tubeSegments + (j % tubeSegments); };
+  for (int i = 0; i < segments; ++i)
+    for (int j = 0; j < tubeSegments; ++j)
+    {
+      const double u = 2 * pi * i / segments, w = 2 * pi * j / tubeSegments;
+      s.points.push_back({(R + r * std::cos(w)) * std::cos(u), (R + r * std::cos(w)) * std::sin(u), r * std::sin(w)});
+    }
+  for (int i = 0; i < segments; ++i)
+    for (int j = 0; j < tubeSegments; ++j)
+    {
+      const int a = vertex(i, j), b = vertex(i + 1, j), c = vertex(i + 1, j + 1), d = vertex(i, j + 1);
+      s.faces.push_back({a, b, c});
+      s.faces.push_back({a, c, d});
+    }
+  return s;
+}
+
+SurfaceInput wedgePrism(double apexDegrees, double h, int n, int levels)
+{
+  SurfaceInput s;
+  const double a = apexDegrees * std::acos(-1.0) / 180;
+  const Vec3 corner[3] = {{0, 0, 0}, {2, 0, 0}, {2 * std::cos(a), 2 * std::sin(a), 0}};
+  // Rings of 3n points around the triangle, levels + 1 of them up the height.
+  const int ring = 3 * n;
+  for (int level = 0; level <= levels; ++level)
+    for (int side = 0; side < 3; ++side)
+      for (int k = 0; k < n; ++k)
+      {
+        const Vec3 p = corner[side] + (double(k) / n) * (corner[(side + 1) % 3] - corner[side]);
+        s.points.push_back({p[0], p[1], h * level / levels});
+      }
+  auto at = [&](int level, int k) { return level * ring + (k % ring); };
+  for (int level = 0; level < levels; ++level)
+    for (int k = 0; k < ring; ++k)
+    {
+      s.faces.push_back({at(level, k), at(level, k + 1), at(level + 1, k + 1)});
+      s.faces.push_back({at(level, k), at(level + 1, k + 1), at(level + 1, k)});
+    }
+  // Caps fanned from their centroids (the triangle is convex).
+  const Vec3 middle = (1.0 / 3.0) * (corner[0] + corner[1] + corner[2]);
+  const int bottom = static_cast<int>(s.points.size());
+  s.points.push_back({middle[0], middle[1], 0});
+  const int top = static_cast<int>(s.points.size());
+  s.points.push_back({middle[0], middle[1], h});
+  for (int k = 0; k < ring; ++k)
+  {
+    s.faces.push_back({bottom, at(0, k + 1), at(0, k)});
+    s.faces.push_back({top, at(levels, k), at(levels, k + 1)});
+    s.sharpEdges.push_back({at(0, k), at(0, k + 1)});
+    s.sharpEdges.push_back({at(levels, k), at(levels, k + 1)});
+  }
+  for (int side = 0; side < 3; ++side)
+    for (int level = 0; level < levels; ++level)
+      s.sharpEdges.push_back({at(level, side * n), at(level + 1, side * n)});
+  return s;
+}
+
 void append(SurfaceInput& a, const SurfaceInput& b)
 {
   const int offset = static_cast<int>(a.points.size());

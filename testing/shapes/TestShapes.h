@@ -22,6 +22,14 @@ SurfaceInput cylinder(double radius = 0.5, double height = 2.0, int segments = 3
 
 /// Outer sphere of radius 1 with an inward-facing inner sphere of radius `innerRadius`:
 /// a hollow ball whose inner sheet bounds a cavity.
+/// Torus around the z axis (tube radius r about a circle of radius R), smooth: no
+/// sharp edges. Its four farthest-apart samples lie around the hole.
+SurfaceInput torus(double R = 1.0, double r = 0.3, int segments = 96, int tubeSegments = 32);
+/// Prism of height h over the triangle (0,0), (2,0), (2 cos a, 2 sin a), with its
+/// 3 x 2 + 3 sharp edges: an apex angle of a degrees, and a slanted side whose sampled
+/// points are coplanar only up to rounding. Each side is split in `n` along the triangle
+/// and `levels` up the height.
+SurfaceInput wedgePrism(double apexDegrees = 35, double h = 0.8, int n = 6, int levels = 5);
 SurfaceInput nestedSpheres(double innerRadius = 0.5, bool innerBoundsCavity = true);
 
 /// Appends b to a, shifting b's indices.
