@@ -51,10 +51,12 @@ void seedTriangulation(Delaunay& tr, const InputComplex& complex, int& nextId)
 /// A patch that no restricted facet reaches is never refined: four samples on a torus
 /// lie around its hole, and each Voronoi face between them holds a whole cross-section
 /// of the tube without one of its edges crossing it. Such patches get four times as many
-/// samples, again and again, until a restricted facet reaches each or it has a sample
-/// on every triangle. Where every patch is reached already, nothing changes.
+/// samples, again and again, until a restricted facet reaches each, it has a sample on
+/// every triangle, or MostSeedsPerPatch (the sampling costs samples x triangles). Where
+/// every patch is reached already, nothing changes.
 void seedUnreachedPatches(RestrictedDelaunay& rdt, const InputComplex& complex, int& nextId)
 {
+  constexpr int MostSeedsPerPatch = 4096;
   std::vector<int> counts(complex.patchCount(), 4); // complexSamples' own count
   while (true)
   {
@@ -69,7 +71,7 @@ void seedUnreachedPatches(RestrictedDelaunay& rdt, const InputComplex& complex, 
     std::vector<SteinerInsertion> batch;
     for (int patch = 0; patch < complex.patchCount(); ++patch)
     {
-      if (reached[patch])
+      if (reached[patch] || counts[patch] >= MostSeedsPerPatch)
         continue;
       const std::vector<InitialSample> more = patchSamples(complex, patch, 4 * counts[patch]);
       for (size_t k = static_cast<size_t>(counts[patch]); k < more.size(); ++k)
