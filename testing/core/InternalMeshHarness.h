@@ -8,6 +8,7 @@
 #include "../../core/src/InitialSamples.h"
 #include "../../core/src/RefinementCriteria.h"
 #include "../../core/src/RestrictedDelaunay.h"
+#include "../../core/src/RobustCircumcenter.h"
 #include "../../core/src/SizingField.h"
 #include "isotet/InputComplex.h"
 #include "isotet/SurfaceOracle.h"
@@ -84,15 +85,16 @@ inline Mismatches compareWithFreshComputation(InternalMesh& m)
 {
   Mismatches out;
   const Delaunay& tr = m.tr;
-  // The records are checked against the cached circumcenters, and those against CGAL's
-  // for some order of the cell's vertices: its result depends on the order in its last
-  // bits, and an undone trial move restores a cell's records, circumcenter included, as
-  // they were computed for the same vertices in another cell.
+  // The records are checked against the cached circumcenters, and those against the
+  // mesher's (CGAL's, exact where that is not finite) for some order of the cell's
+  // vertices: the result depends on the order in its last bits, and an undone trial move
+  // restores a cell's records, circumcenter included, as they were computed for the same
+  // vertices in another cell.
   auto cachedCenter = [](CellHandle c) { return c->info().circumcenter; };
   auto isCircumcenterOf = [](const Point& center, CellHandle c) {
     std::array<int, 4> order{0, 1, 2, 3};
     do
-      if (CGAL::circumcenter(c->vertex(order[0])->point(), c->vertex(order[1])->point(),
+      if (robustCircumcenter(c->vertex(order[0])->point(), c->vertex(order[1])->point(),
                              c->vertex(order[2])->point(), c->vertex(order[3])->point()) == center)
         return true;
     while (std::next_permutation(order.begin(), order.end()));
