@@ -582,19 +582,13 @@ void RestrictedDelaunay::undoTrialMove()
     }
     saved[k] = &*it;
   }
+  // Newest change first, each back to the record before it (none: not restricted). The
+  // trial is no longer current, so these are not journaled.
   for (auto e = trial->edges.rbegin(); e != trial->edges.rend(); ++e)
   {
-    const auto it = Edges.find(e->first);
-    if (it != Edges.end())
-    {
-      countIncident(it->second, -1);
-      Edges.erase(it);
-    }
+    forget(Edges.find(e->first));
     if (e->second)
-    {
-      Edges.emplace(e->first, *e->second);
-      countIncident(*e->second, +1);
-    }
+      keepEdge(e->first, *e->second);
   }
   v->info().creaseDistance = trial->creaseDistance;
   v->info().surfaceDistance = trial->surfaceDistance;
