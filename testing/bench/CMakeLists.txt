@@ -49,8 +49,9 @@ if(TARGET VTK::IOXML)
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare.sh --no-build --build-dir ${CMAKE_BINARY_DIR}
         --out ${CMAKE_CURRENT_BINARY_DIR}/compare-ci --figures ${CMAKE_CURRENT_BINARY_DIR}/compare-ci/figures
         --size 0.08 --check ${ISOTET_DATA_DIR}/part.off)
-    # Its figures render through X like the GUI tests under xvfb-run: measured, pvbatch
-    # aborted creating its window when they ran at the same time.
+    # Its figures render through X, like the GUI tests. Its pvbatch aborts under load were
+    # the X server resetting between two connections (fixed by -noreset in render_figures.py),
+    # not the GUI tests; the lock only keeps the X-heavy tests from competing for the 2 cores.
     set_tests_properties(bench.compare_part PROPERTIES LABELS bench TIMEOUT 900 RESOURCE_LOCK x_display)
   endif()
 endif()

@@ -118,9 +118,14 @@ def ensure_display():
 
     # -displayfd lets Xvfb pick a free display number and report it once it
     # accepts connections, avoiding both number races and sleep-polling.
+    # -noreset: an X server resets when its last client disconnects, and
+    # pvbatch connects, disconnects (the OpenGL capability probe) and connects
+    # again; under load the second connection met the reset and pvbatch
+    # aborted with "bad X server connection" (1 run in 3 with both cores
+    # busy; none in 50 with -noreset).
     read_fd, write_fd = os.pipe()
     subprocess.Popen(
-        [xvfb, "-displayfd", str(write_fd), "-screen", "0", "1600x1200x24",
+        [xvfb, "-noreset", "-displayfd", str(write_fd), "-screen", "0", "1600x1200x24",
          "-nolisten", "tcp"],
         pass_fds=(write_fd,), preexec_fn=die_with_parent,
         stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
