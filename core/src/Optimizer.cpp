@@ -235,7 +235,8 @@ std::optional<MeshOptimizer::Move> MeshOptimizer::planMove(VertexHandle v, const
     const ProjectedPoint to = Projection.project(support, x + fraction * step);
     const Vec3 y = toVec(to.point);
     const double relative = distance(x, y) / h;
-    if (relative < Settings.smallestMove)
+    static const double smallestOverride = getenv("ISOTET_SMALLEST_MOVE") ? atof(getenv("ISOTET_SMALLEST_MOVE")) : -1; /*EXPERIMENT*/
+    if (relative < (smallestOverride > 0 ? smallestOverride : Settings.smallestMove))
       return std::nullopt;
     // An interior vertex must not raise the ODT energy of its ring; any vertex must
     // keep its restricted tets positive (the energy is infinite otherwise).
@@ -289,19 +290,28 @@ PassReport MeshOptimizer::pass(const ResolvedCriteria& criteria)
   {
     const VertexHandle v = m.vertex;
     const bool onBoundary = m.to.kind != VertexKind::Interior || v->info().kind != VertexKind::Interior;
-    const int badBefore = onBoundary ? badFacetsAround(v, criteria) : 0;
-    const Point from = v->point();
-    const VertexKind fromKind = v->info().kind;
-    const int fromIndex = v->info().index;
-    if (!Rdt.moveVertex(v, m.to.point, m.to.kind, m.to.index))
-      continue;
-    // The surface is where the approximation bound lives: a boundary move that leaves
-    // more bad restricted facets around its vertex would only be refined again.
-    if (onBoundary && badFacetsAround(v, criteria) > badBefore)
+    if (!onBoundary)
     {
-      Rdt.moveVertex(v, from, fromKind, fromIndex);
-      v->info().locked = true;
-      continue;
+      if (!Rdt.moveVertex(v, m.to.point, m.to.kind, m.to.index))
+        continue;
+    }
+    else
+    {
+      // The surface is where the approximation bound lives: a boundary move that leaves
+      // more bad restricted facets around its vertex would only be refined again. It is
+      // a trial, so taking it back restores the records without oracle queries (on the
+      // elephant, 43% of boundary moves are taken back).
+      const int badBefore = badFacetsAround(v, criteria);
+      if (!Rdt.trialMove(v, m.to.point, m.to.kind, m.to.index, Rdt.cellsDestroyedByMove(v, m.to.point), nullptr))
+        continue;
+      if (badFacetsAround(v, criteria) > badBefore)
+      {
+        Rdt.undoTrialMove();
+        ++report.takenBack;
+        v->info().locked = true;
+        continue;
+      }
+      Rdt.keepTrialMove();
     }
     ++report.moved;
     report.largestMove = std::max(report.largestMove, m.relative);

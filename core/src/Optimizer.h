@@ -32,6 +32,7 @@ struct PassReport
   int movable = 0;          ///< vertices with restricted tets that may move (no feature vertices)
   int locked = 0;           ///< of those, locked: excellent (2.7) or settled by an earlier pass
   int moved = 0;            ///< moves kept
+  int takenBack = 0;        ///< boundary moves undone: more bad restricted facets around
   double largestMove = 0;   ///< largest move over the vertex's sizing
 };
 

@@ -198,6 +198,32 @@ TEST(MeshOptimizer, MovesKeepEveryCacheTrueAndVerticesOnTheirSupport)
   }
 }
 
+TEST(MeshOptimizer, BoundaryMovesTakenBackLeaveEveryRecordTrue)
+{
+  // On a sphere with a tight approximation bound, surface moves that add bad facets are
+  // undone (a trial move taken back), and the records must be what a fresh computation
+  // of the final positions gives.
+  Criteria tight;
+  tight.maxEdgeLength = 0.6;
+  tight.approximationError = 0.004;
+  InternalMesh m(shapes::sphere(1.0, {0, 0, 0}, 3), 400, 0.35, 2, tight);
+  OptimizerSettings settings;
+  MeshOptimizer optimizer(m.rdt, settings);
+  int moved = 0, takenBack = 0;
+  for (int pass = 0; pass < 5; ++pass)
+  {
+    const PassReport report = optimizer.pass(m.criteria);
+    moved += report.moved;
+    takenBack += report.takenBack;
+  }
+  EXPECT_GT(moved, 50);
+  EXPECT_GT(takenBack, 0) << "no boundary move was taken back: the undo path went untested";
+  const Mismatches after = compareWithFreshComputation(m);
+  EXPECT_EQ(after.total(), 0) << "circumcenters " << after.circumcenters << ", subdomains " << after.subdomains
+                              << ", facets " << after.facets << ", edges " << after.edges;
+  expectOnTheComplex(m);
+}
+
 TEST(MeshOptimizer, TheConsistencyCheckSeesAStaleStar)
 {
   // The check above can fail: a vertex moved behind RestrictedDelaunay's back is seen.
