@@ -533,8 +533,8 @@ std::array<const void*, 4> vertexSetOf(CellHandle c)
 }
 } // namespace
 
-bool RestrictedDelaunay::trialMove(VertexHandle v, const Point& p, VertexKind kind, int index,
-                                   const std::vector<CellHandle>& region, std::vector<CellHandle>* touched)
+bool RestrictedDelaunay::trialRelocate(VertexHandle v, const Point& p, VertexKind kind, int index,
+                                       const std::vector<CellHandle>& region, std::vector<CellHandle>* touched)
 {
   if (Trial)
     throw std::logic_error("RestrictedDelaunay::trialMove before the last trial was undone or kept");
@@ -551,10 +551,64 @@ bool RestrictedDelaunay::trialMove(VertexHandle v, const Point& p, VertexKind ki
   std::sort(trial->cells.begin(), trial->cells.end(),
             [](const SavedCell& x, const SavedCell& y) { return x.key < y.key; });
   Trial = std::move(trial);
-  const bool moved = moveVertex(v, p, kind, index, touched);
-  if (!moved)
+  std::vector<CellHandle> fresh;
+  if (!relocate(v, p, kind, index, fresh))
+  {
     Trial.reset();
-  return moved;
+    return false;
+  }
+  if (touched)
+    *touched = fresh;
+  return true;
+}
+
+bool RestrictedDelaunay::trialMove(VertexHandle v, const Point& p, VertexKind kind, int index,
+                                   const std::vector<CellHandle>& region, std::vector<CellHandle>* touched)
+{
+  std::vector<CellHandle> fresh;
+  if (!trialRelocate(v, p, kind, index, region, &fresh))
+    return false;
+  completeTrialMove(fresh);
+  if (touched)
+    *touched = std::move(fresh);
+  return true;
+}
+
+void RestrictedDelaunay::completeTrialMove(const std::vector<CellHandle>& fresh)
+{
+  if (!Trial)
+    throw std::logic_error("RestrictedDelaunay::completeTrialMove without a trial move");
+  recompute(fresh);
+}
+
+int RestrictedDelaunay::trialSubdomain(CellHandle fresh) const
+{
+  if (!Trial)
+    throw std::logic_error("RestrictedDelaunay::trialSubdomain without a trial move");
+  if (Tr.is_infinite(fresh))
+    return 0;
+  const Vec3 center = toVec(robustCircumcenter(fresh->vertex(0)->point(), fresh->vertex(1)->point(),
+                                               fresh->vertex(2)->point(), fresh->vertex(3)->point()));
+  const double radius = distance(center, toVec(fresh->vertex(0)->point()));
+  // An interior vertex u at distance d(u) from the surface: a circumcenter nearer to u
+  // than that lies on u's side of the surface. A saved cell of u whose circumcenter is
+  // as near tells which side (sub-domain) that is.
+  const double margin = 1 - 1e-9;
+  for (int i = 0; i < 4; ++i)
+  {
+    const VertexHandle u = fresh->vertex(i);
+    if (u == Trial->vertex || u->info().kind != VertexKind::Interior || !(radius < margin * surfaceDistance(u)))
+      continue;
+    const Vec3 at = toVec(u->point());
+    for (const SavedCell& s : Trial->cells)
+      if (std::find(s.vertices.begin(), s.vertices.end(), u) != s.vertices.end() &&
+          s.info.subdomain != UnknownSubdomain &&
+          distance(toVec(s.info.circumcenter), at) < margin * surfaceDistance(u))
+        return s.info.subdomain;
+  }
+  // Otherwise the oracle's inside test, as resolveSubdomains would cast for a cell with
+  // no decided neighbour.
+  return Oracle.subdomainAt(center);
 }
 
 void RestrictedDelaunay::undoTrialMove()

@@ -77,6 +77,19 @@ public:
   /// after undoTrialMove() or keepTrialMove().
   bool trialMove(VertexHandle v, const Point& p, VertexKind kind, int index, const std::vector<CellHandle>& region,
                  std::vector<CellHandle>* touched);
+  /// The first half of trialMove: the vertex is moved and `touched` receives the new
+  /// cells, whose records are not computed yet. Then undoTrialMove(), or
+  /// completeTrialMove(touched) and the rest as after trialMove. Lets a caller judge a
+  /// move by its geometry (certainSubdomain) before paying for its oracle queries.
+  bool trialRelocate(VertexHandle v, const Point& p, VertexKind kind, int index,
+                     const std::vector<CellHandle>& region, std::vector<CellHandle>* touched);
+  /// Computes the records of a relocated trial's new cells.
+  void completeTrialMove(const std::vector<CellHandle>& touched);
+  static constexpr int UnknownSubdomain = -1;
+  /// For a new cell of a relocated trial: the sub-domain of its circumcenter, from the
+  /// surface-free ball of one of its interior vertices where that decides it (no query),
+  /// else from the oracle's inside test.
+  int trialSubdomain(CellHandle fresh) const;
   /// Takes the last trial move back.
   void undoTrialMove();
   /// Keeps the last trial move.
@@ -144,7 +157,6 @@ private:
   void computeFacet(CellHandle c, int i);
   void resolveSubdomains(const std::vector<CellHandle>& fresh);
   void restrictSeparatingFacets(const std::vector<CellHandle>& fresh);
-  static constexpr int UnknownSubdomain = -1;
   void countIncident(const EdgeRecord& e, int change);
   /// Stores a restricted edge's record (new or changed).
   void keepEdge(const EdgeKey& key, const EdgeRecord& record);

@@ -194,6 +194,31 @@ bool SliverPerturber::previewRejects(VertexHandle v, const Vec3& to, const Quali
          (after.slivers == before.slivers && after.worst <= before.worst + WorstAngleGain);
 }
 
+bool SliverPerturber::relocatedRejects(const std::vector<CellHandle>& fresh, const Quality& before) const
+{
+  // Whether a move is better depends only on the new mesh tets under the sliver bound
+  // or near the old worst angle: their sub-domains are found first (most are decided
+  // without a query), and a move that is not better is refused before its records are.
+  const double matters = std::max(Settings.sliverBound, before.worst + WorstAngleGain);
+  Quality after;
+  for (CellHandle c : fresh)
+  {
+    bool far = Rdt.triangulation().is_infinite(c);
+    for (int i = 0; i < 4 && !far; ++i)
+      far = c->vertex(i)->info().kind == VertexKind::Far;
+    if (far)
+      continue;
+    const double angle = minDihedral(c);
+    if (angle >= matters || Rdt.trialSubdomain(c) <= 0)
+      continue;
+    after.worst = std::min(after.worst, angle);
+    if (angle < Settings.sliverBound)
+      ++after.slivers;
+  }
+  return !(after.slivers < before.slivers ||
+           (after.slivers == before.slivers && after.worst > before.worst + WorstAngleGain));
+}
+
 bool SliverPerturber::tryMove(VertexHandle v, const VertexSupport& support, const Vec3& wanted)
 {
   // A flat sliver's gradients can be infinite: such a direction is no move.
@@ -215,8 +240,14 @@ bool SliverPerturber::tryMove(VertexHandle v, const VertexSupport& support, cons
   const RestrictedState stateBefore = restrictedState(region);
 
   std::vector<CellHandle> touched;
-  if (!Rdt.trialMove(v, to.point, to.kind, to.index, region, &touched))
+  if (!Rdt.trialRelocate(v, to.point, to.kind, to.index, region, &touched))
     return false;
+  if (relocatedRejects(touched, before))
+  {
+    Rdt.undoTrialMove();
+    return false;
+  }
+  Rdt.completeTrialMove(touched);
   std::sort(touched.begin(), touched.end());
   const Quality after = quality(touched);
   const RestrictedState stateAfter = restrictedState(touched);

@@ -76,6 +76,9 @@ private:
   bool perturbNeighbourInto(CellHandle sliver, std::set<int>& tried);
   bool tryMove(VertexHandle v, const VertexSupport& support, const Vec3& to);
   bool previewRejects(VertexHandle v, const Vec3& to, const Quality& before) const;
+  /// After a trial's relocation, before its records: true when the move is no better
+  /// than `before` (the test tryMove makes again on the records).
+  bool relocatedRejects(const std::vector<CellHandle>& fresh, const Quality& before) const;
   Quality quality(const std::vector<CellHandle>& cells) const;
   RestrictedState restrictedState(const std::vector<CellHandle>& cells) const;
   bool meetsCriteria(const std::vector<CellHandle>& cells) const;

@@ -15,6 +15,7 @@
 #include <array>
 #include <limits>
 #include <map>
+#include <set>
 
 namespace isotet::testing {
 namespace {
@@ -234,6 +235,62 @@ TEST(TrialMoves, AKeptTrialIsUpToDateAndTheSnapshotSeesIt)
     if (m.rdt.trialMove(v, p, v->info().kind, v->info().index, m.rdt.cellsDestroyedByMove(v, p), nullptr))
       m.rdt.keepTrialMove();
   EXPECT_FALSE(snapshot(m) == before); // the comparison above can fail
+  EXPECT_EQ(compareWithFreshComputation(m).total(), 0);
+}
+
+TEST(TrialMoves, ARelocatedTrialUndoneBeforeItsRecordsLeavesEveryRecordAsItWas)
+{
+  InternalMesh m(shapes::cylinder(0.5, 2.0, 32, 8), 300, 0.3, 1, cylinderCriteria());
+  const PscMembership membership(m.complex);
+  refineInBatches(m, membership, 6, 1);
+  const RestrictedSnapshot before = snapshot(m);
+  int tried = 0;
+  for (const auto& [v, p] : someMoves(m, 150, 7))
+  {
+    std::vector<CellHandle> fresh;
+    if (!m.rdt.trialRelocate(v, p, v->info().kind, v->info().index, m.rdt.cellsDestroyedByMove(v, p), &fresh))
+      continue;
+    ++tried;
+    m.rdt.undoTrialMove();
+  }
+  EXPECT_GT(tried, 100);
+  EXPECT_TRUE(snapshot(m) == before);
+  EXPECT_EQ(compareWithFreshComputation(m).total(), 0);
+}
+
+TEST(TrialMoves, TheSubdomainOfARelocatedTrialsCellIsTheOneItsRecordsGet)
+{
+  // The perturbation judges a trial by the sub-domains its new cells will get, before
+  // computing their records: each must be what the records then say. Nested spheres
+  // give two sub-domains and a cavity.
+  InternalMesh m(shapes::nestedSpheres(0.5, false), 300, 0.25, 3);
+  const PscMembership membership(m.complex);
+  refineInBatches(m, membership, 6, 1);
+  int cells = 0, disagreements = 0;
+  std::set<int> subdomains;
+  for (const auto& [v, p] : someMoves(m, 150, 9))
+  {
+    std::vector<CellHandle> fresh;
+    if (!m.rdt.trialRelocate(v, p, v->info().kind, v->info().index, m.rdt.cellsDestroyedByMove(v, p), &fresh))
+      continue;
+    std::vector<int> predicted;
+    for (CellHandle c : fresh)
+      predicted.push_back(m.rdt.trialSubdomain(c));
+    m.rdt.completeTrialMove(fresh);
+    for (size_t k = 0; k < fresh.size(); ++k)
+    {
+      if (m.tr.is_infinite(fresh[k]))
+        continue;
+      ++cells;
+      subdomains.insert(fresh[k]->info().subdomain);
+      if (predicted[k] != fresh[k]->info().subdomain)
+        ++disagreements;
+    }
+    m.rdt.keepTrialMove();
+  }
+  EXPECT_GT(cells, 1000);
+  EXPECT_GE(subdomains.size(), 3u) << "outside and two sub-domains";
+  EXPECT_EQ(disagreements, 0);
   EXPECT_EQ(compareWithFreshComputation(m).total(), 0);
 }
 
