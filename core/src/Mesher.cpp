@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <random>
 #include <sstream>
@@ -92,6 +93,11 @@ constexpr int LoosePerturbationAttempts = 2;
 constexpr int PerturbationRepeats = LoosePerturbationAttempts + 3;
 /// The final optimization stops once no vertex moves more than this fraction of its sizing.
 constexpr double SettledMove = 0.01;
+/// Refinement with interleaved optimization whose count of bad elements has not reached
+/// a new low in this many batches goes on without optimization. Measured: the shared
+/// models reach a new low at least every 20 batches; on a 12-degree wedge the passes kept
+/// breaking what the batches fixed, past 200 batches and 1.6 M moves, without end.
+constexpr int StagnantBatches = 50;
 
 enum class Stop
 {
@@ -140,7 +146,8 @@ public:
   Stop refine(const ResolvedCriteria& criteria, int passes, const std::string& phase, double from, double to,
               const std::vector<std::array<VertexHandle, 4>>& slivers = {})
   {
-    size_t mostBad = 0;
+    size_t mostBad = 0, fewestBad = std::numeric_limits<size_t>::max();
+    int sinceFewest = 0;
     bool firstBatch = true;
     const unsigned token = ++CriteriaToken; // this call's criteria: cached badness is for them
     while (true)
@@ -168,6 +175,20 @@ public:
         return Stop::VertexLimit;
       if (Stats.rounds >= Options.maxRounds)
         return Stop::RoundLimit;
+      if (bad.count() < fewestBad)
+      {
+        fewestBad = bad.count();
+        sinceFewest = 0;
+      }
+      else if (++sinceFewest >= StagnantBatches && passes > 0)
+      {
+        // Pure refinement ends (paper 2.4); the optimization that undid it is left out.
+        passes = 0;
+        if (Monitor)
+          Monitor->warning("refinement with interleaved optimization made no progress in " +
+                           std::to_string(StagnantBatches) + " batches (" + std::to_string(bad.count()) +
+                           " bad elements): it goes on without optimization");
+      }
 
       const auto batch = Builder.build(bad, static_cast<size_t>(Options.maxVertices - meshVertices));
       time(Stats.secondsIndependentSet);
@@ -489,14 +510,21 @@ TetMesh meshInCanonicalFrame(const InputComplex& complex, const Criteria& criter
   // Paper 2.3: a first refinement with every criterion relaxed by a factor two. It is
   // part of the initialization, so Algorithm 1's optimization starts after it: measured,
   // optimizing here too cost a third more time for 1-5% fewer vertices.
-  bool goOn = reportStop(loop.refine(target.relaxed(2.0), 0, "initialization", 0.0, 0.15), options, monitor, stats);
+  // Why the last refinement stopped: a stalled one leaves a valid mesh, whose slivers
+  // are still perturbed.
+  Stop lastStop = Stop::Converged;
+  auto refined = [&](Stop stop) {
+    lastStop = stop;
+    return reportStop(stop, options, monitor, stats);
+  };
+  bool goOn = refined(loop.refine(target.relaxed(2.0), 0, "initialization", 0.0, 0.15));
   stats.relaxedRounds = stats.rounds;
   stats.secondsInitialization = secondsSince(start) - optimizerSeconds();
 
   const auto refinementStart = Clock::now();
   const double optimizationBefore = optimizerSeconds();
   if (goOn)
-    goOn = reportStop(loop.refine(target, passes, "refinement", 0.15, 0.6), options, monitor, stats);
+    goOn = refined(loop.refine(target, passes, "refinement", 0.15, 0.6));
 
   // Algorithm 1 closes with optimization once the criteria hold; what it breaks is
   // refined again (with fewer interleaved passes each time, none the last time, so the
@@ -511,11 +539,11 @@ TetMesh meshInCanonicalFrame(const InputComplex& complex, const Criteria& criter
     if (findBadElements(rdt, target, membership).empty())
       break;
     const int interleaved = repeat + 1 < FinalOptimizationRepeats ? passes : 0;
-    goOn = reportStop(loop.refine(target, interleaved, "refinement", 0.6, 0.8), options, monitor, stats);
+    goOn = refined(loop.refine(target, interleaved, "refinement", 0.6, 0.8));
   }
   stats.secondsRefinement = secondsSince(refinementStart) - (optimizerSeconds() - optimizationBefore);
 
-  if (goOn && options.perturbSlivers)
+  if ((goOn || lastStop == Stop::Stalled) && options.perturbSlivers)
   {
     const auto perturbationStart = Clock::now();
     loop.updateSizing(target);

@@ -244,3 +244,28 @@ TEST(MesherShapes, WedgeWithASlantedSideIsMeshed)
       x = std::round(x * 1e9) / 1e9;
   expectWholeGoodMesh("wedge", input, 0.05);
 }
+
+TEST(MesherShapes, AWedgeSharperThanTheSliverBoundEndsWithinTheVertexBudget)
+{
+  // Its 12-degree edge cannot be met at a 20-degree sliver bound. With optimization
+  // interleaved, each batch fixed what the last pass broke near the edge: the run went
+  // past 200 batches and 1.6 M moves towards the vertex limit (about 2400 vertices once
+  // the optimization is left out of a refinement that stops making progress).
+  SurfaceInput input = shapes::wedgePrism(12, 0.8, 6, 5);
+  for (Vec3& p : input.points)
+    for (double& x : p)
+      x = std::round(x * 1e9) / 1e9;
+  const InputComplex complex = InputComplex::build(input);
+  Criteria criteria;
+  criteria.maxEdgeLength = 0.05 * complex.bounds().diagonal();
+  criteria.approximationError = 0.002 * complex.bounds().diagonal();
+  MeshOptions options;
+  options.maxVertices = 6000;
+  const TetMesh m = generateMesh(complex, criteria, options);
+  printSummary("12-degree wedge", m);
+  expectValidMesh(m);
+  EXPECT_FALSE(m.stats.hitVertexLimit);
+  EXPECT_LT(m.points.size(), 4000u);
+  const double volume = shapes::enclosedVolume(input);
+  EXPECT_NEAR(meshVolume(m), volume, 0.02 * volume);
+}
