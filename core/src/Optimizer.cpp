@@ -235,8 +235,7 @@ std::optional<MeshOptimizer::Move> MeshOptimizer::planMove(VertexHandle v, const
     const ProjectedPoint to = Projection.project(support, x + fraction * step);
     const Vec3 y = toVec(to.point);
     const double relative = distance(x, y) / h;
-    static const double smallestOverride = getenv("ISOTET_SMALLEST_MOVE") ? atof(getenv("ISOTET_SMALLEST_MOVE")) : -1; /*EXPERIMENT*/
-    if (relative < (smallestOverride > 0 ? smallestOverride : Settings.smallestMove))
+    if (relative < Settings.smallestMove)
       return std::nullopt;
     // An interior vertex must not raise the ODT energy of its ring; any vertex must
     // keep its restricted tets positive (the energy is infinite otherwise).

@@ -80,7 +80,7 @@ public:
   /// The first half of trialMove: the vertex is moved and `touched` receives the new
   /// cells, whose records are not computed yet. Then undoTrialMove(), or
   /// completeTrialMove(touched) and the rest as after trialMove. Lets a caller judge a
-  /// move by its geometry (certainSubdomain) before paying for its oracle queries.
+  /// move by its geometry (trialSubdomain) before paying for its oracle queries.
   bool trialRelocate(VertexHandle v, const Point& p, VertexKind kind, int index,
                      const std::vector<CellHandle>& region, std::vector<CellHandle>* touched);
   /// Computes the records of a relocated trial's new cells.
