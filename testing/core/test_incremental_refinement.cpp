@@ -262,7 +262,7 @@ TEST(TrialMoves, TheSubdomainOfARelocatedTrialsCellIsTheOneItsRecordsGet)
 {
   // The perturbation judges a trial by the sub-domains its new cells will get, before
   // computing their records: each must be what the records then say. Nested spheres
-  // give two sub-domains and a cavity.
+  // (the inner one bounding a second sub-domain) give two sub-domains and the outside.
   InternalMesh m(shapes::nestedSpheres(0.5, false), 300, 0.25, 3);
   const PscMembership membership(m.complex);
   refineInBatches(m, membership, 6, 1);
