@@ -578,7 +578,7 @@ TetMesh meshInCanonicalFrame(const InputComplex& complex, const Criteria& criter
           resisting.push_back({c->vertex(0), c->vertex(1), c->vertex(2), c->vertex(3)});
       if (resisting.empty() && findBadElements(rdt, target, membership).empty())
         break;
-      goOn = reportStop(loop.refine(target, 0, "refinement", 0.8, 0.9, resisting), options, monitor, stats);
+      goOn = refined(loop.refine(target, 0, "refinement", 0.8, 0.9, resisting));
       if (!goOn)
         break;
       stats.sliversLeft = static_cast<int>(findSlivers(tr, options.sliverBound).size());

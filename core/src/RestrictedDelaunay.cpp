@@ -558,7 +558,7 @@ bool RestrictedDelaunay::trialRelocate(VertexHandle v, const Point& p, VertexKin
     return false;
   }
   if (touched)
-    *touched = fresh;
+    *touched = std::move(fresh);
   return true;
 }
 
@@ -597,13 +597,15 @@ int RestrictedDelaunay::trialSubdomain(CellHandle fresh) const
   for (int i = 0; i < 4; ++i)
   {
     const VertexHandle u = fresh->vertex(i);
-    if (u == Trial->vertex || u->info().kind != VertexKind::Interior || !(radius < margin * surfaceDistance(u)))
+    if (u == Trial->vertex || u->info().kind != VertexKind::Interior)
+      continue;
+    const double freeRadius = margin * surfaceDistance(u);
+    if (!(radius < freeRadius))
       continue;
     const Vec3 at = toVec(u->point());
     for (const SavedCell& s : Trial->cells)
       if (std::find(s.vertices.begin(), s.vertices.end(), u) != s.vertices.end() &&
-          s.info.subdomain != UnknownSubdomain &&
-          distance(toVec(s.info.circumcenter), at) < margin * surfaceDistance(u))
+          s.info.subdomain != UnknownSubdomain && distance(toVec(s.info.circumcenter), at) < freeRadius)
         return s.info.subdomain;
   }
   // Otherwise the oracle's inside test, as resolveSubdomains would cast for a cell with

@@ -68,7 +68,8 @@ public:
                   std::vector<CellHandle>* touched = nullptr);
   /// Every cell a move of v to p destroys or rewrites, in address order.
   std::vector<CellHandle> cellsDestroyedByMove(VertexHandle v, const Point& p) const;
-  /// A move to try (sliver perturbation): as moveVertex, keeping what it overwrites so
+  /// A move to try (sliver perturbation, and the optimizer's boundary moves, which are
+  /// taken back when they add bad facets): as moveVertex, keeping what it overwrites so
   /// that undoTrialMove() can put the vertex back and restore the records as they were,
   /// without an oracle query. (Recomputing them, as a move back did before, gives the
   /// same records up to rounding: CGAL's circumcenter depends on the order of a cell's

@@ -34,15 +34,16 @@ private:
   double K;
 };
 
-/// A restricted tet that is output: circumcenter in a sub-domain, no far corner.
-inline bool isMeshTet(CellHandle c)
+/// A cell with one of the 8 far bounding corners among its vertices: never output.
+inline bool hasFarCorner(CellHandle c)
 {
-  if (c->info().subdomain <= 0)
-    return false;
   for (int i = 0; i < 4; ++i)
     if (c->vertex(i)->info().kind == VertexKind::Far)
-      return false;
-  return true;
+      return true;
+  return false;
 }
+
+/// A restricted tet that is output: circumcenter in a sub-domain, no far corner.
+inline bool isMeshTet(CellHandle c) { return c->info().subdomain > 0 && !hasFarCorner(c); }
 
 } // namespace isotet::detail

@@ -110,18 +110,25 @@ SliverPerturber::SliverPerturber(RestrictedDelaunay& rdt, const ResolvedCriteria
 {
 }
 
+void SliverPerturber::Quality::add(double angle, double sliverBound)
+{
+  worst = std::min(worst, angle);
+  if (angle < sliverBound)
+    ++slivers;
+}
+
+bool SliverPerturber::Quality::improvesOn(const Quality& before) const
+{
+  return slivers < before.slivers || (slivers == before.slivers && worst > before.worst + WorstAngleGain);
+}
+
 SliverPerturber::Quality SliverPerturber::quality(const std::vector<CellHandle>& cells) const
 {
   Quality q;
   const Delaunay& tr = Rdt.triangulation();
   for (CellHandle c : cells)
     if (!tr.is_infinite(c) && isMeshTet(c))
-    {
-      const double angle = minDihedral(c);
-      q.worst = std::min(q.worst, angle);
-      if (angle < Settings.sliverBound)
-        ++q.slivers;
-    }
+      q.add(minDihedral(c), Settings.sliverBound);
   return q;
 }
 
@@ -184,14 +191,9 @@ bool SliverPerturber::previewRejects(VertexHandle v, const Vec3& to, const Quali
   {
     if (tr.is_infinite(c) || !isMeshTet(c))
       continue;
-    const auto p = cellPointsWith(c, v, to);
-    const double angle = minDihedralOf(p);
-    after.worst = std::min(after.worst, angle);
-    if (angle < Settings.sliverBound)
-      ++after.slivers;
+    after.add(minDihedralOf(cellPointsWith(c, v, to)), Settings.sliverBound);
   }
-  return after.slivers > before.slivers ||
-         (after.slivers == before.slivers && after.worst <= before.worst + WorstAngleGain);
+  return !after.improvesOn(before);
 }
 
 bool SliverPerturber::relocatedRejects(const std::vector<CellHandle>& fresh, const Quality& before) const
@@ -203,20 +205,13 @@ bool SliverPerturber::relocatedRejects(const std::vector<CellHandle>& fresh, con
   Quality after;
   for (CellHandle c : fresh)
   {
-    bool far = Rdt.triangulation().is_infinite(c);
-    for (int i = 0; i < 4 && !far; ++i)
-      far = c->vertex(i)->info().kind == VertexKind::Far;
-    if (far)
+    if (Rdt.triangulation().is_infinite(c) || hasFarCorner(c))
       continue;
     const double angle = minDihedral(c);
-    if (angle >= matters || Rdt.trialSubdomain(c) <= 0)
-      continue;
-    after.worst = std::min(after.worst, angle);
-    if (angle < Settings.sliverBound)
-      ++after.slivers;
+    if (angle < matters && Rdt.trialSubdomain(c) > 0)
+      after.add(angle, Settings.sliverBound);
   }
-  return !(after.slivers < before.slivers ||
-           (after.slivers == before.slivers && after.worst > before.worst + WorstAngleGain));
+  return !after.improvesOn(before);
 }
 
 bool SliverPerturber::tryMove(VertexHandle v, const VertexSupport& support, const Vec3& wanted)
@@ -251,10 +246,7 @@ bool SliverPerturber::tryMove(VertexHandle v, const VertexSupport& support, cons
   std::sort(touched.begin(), touched.end());
   const Quality after = quality(touched);
   const RestrictedState stateAfter = restrictedState(touched);
-  // As many slivers but a better worst one counts only by a clear margin: tiny gains
-  // would spend the rounds without removing slivers.
-  const bool better = after.slivers < before.slivers ||
-                      (after.slivers == before.slivers && after.worst > before.worst + WorstAngleGain);
+  const bool better = after.improvesOn(before);
   const bool valid = stateAfter.facetHalves == stateBefore.facetHalves &&
                      stateAfter.oneSided <= stateBefore.oneSided && stateAfter.edges == stateBefore.edges &&
                      (!Settings.keepCriteria || meetsCriteria(touched));

@@ -63,6 +63,10 @@ private:
   {
     int slivers = 0;
     double worst = 180;
+    void add(double angle, double sliverBound);
+    /// Fewer slivers, or as many and a worst angle better by a clear margin (tiny gains
+    /// would spend the rounds without removing slivers).
+    bool improvesOn(const Quality& before) const;
   };
   /// What must not change under a kept move, over the re-triangulated region.
   struct RestrictedState

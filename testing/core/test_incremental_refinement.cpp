@@ -198,6 +198,24 @@ std::vector<std::pair<VertexHandle, Point>> someMoves(InternalMesh& m, size_t co
   return moves;
 }
 
+/// Each move as a trial, undone at once: after its records are computed (trialMove), or
+/// straight after the vertex moved (trialRelocate). Returns how many moves were made.
+int tryAndUndo(InternalMesh& m, const std::vector<std::pair<VertexHandle, Point>>& moves, bool computeRecords)
+{
+  int tried = 0;
+  for (const auto& [v, p] : moves)
+  {
+    const std::vector<CellHandle> region = m.rdt.cellsDestroyedByMove(v, p);
+    const bool moved = computeRecords ? m.rdt.trialMove(v, p, v->info().kind, v->info().index, region, nullptr)
+                                      : m.rdt.trialRelocate(v, p, v->info().kind, v->info().index, region, nullptr);
+    if (!moved)
+      continue;
+    ++tried;
+    m.rdt.undoTrialMove();
+  }
+  return tried;
+}
+
 TEST(TrialMoves, AnUndoneTrialLeavesEveryRecordAsItWas)
 {
   InternalMesh m(shapes::cylinder(0.5, 2.0, 32, 8), 300, 0.3, 1, cylinderCriteria());
@@ -206,15 +224,7 @@ TEST(TrialMoves, AnUndoneTrialLeavesEveryRecordAsItWas)
   const RestrictedSnapshot before = snapshot(m);
   ASSERT_FALSE(before.edges.empty()) << "the cylinder's creases should give restricted edges";
   const long inPlaceBefore = m.rdt.inPlaceMoves();
-  int tried = 0;
-  for (const auto& [v, p] : someMoves(m, 150, 3))
-  {
-    const std::vector<CellHandle> region = m.rdt.cellsDestroyedByMove(v, p);
-    if (!m.rdt.trialMove(v, p, v->info().kind, v->info().index, region, nullptr))
-      continue;
-    ++tried;
-    m.rdt.undoTrialMove();
-  }
+  const int tried = tryAndUndo(m, someMoves(m, 150, 3), true);
   EXPECT_GT(tried, 100);
   // Both kinds of move were undone: set in place, and re-triangulated (each trial and
   // each undo counts once when in place).
@@ -244,16 +254,7 @@ TEST(TrialMoves, ARelocatedTrialUndoneBeforeItsRecordsLeavesEveryRecordAsItWas)
   const PscMembership membership(m.complex);
   refineInBatches(m, membership, 6, 1);
   const RestrictedSnapshot before = snapshot(m);
-  int tried = 0;
-  for (const auto& [v, p] : someMoves(m, 150, 7))
-  {
-    std::vector<CellHandle> fresh;
-    if (!m.rdt.trialRelocate(v, p, v->info().kind, v->info().index, m.rdt.cellsDestroyedByMove(v, p), &fresh))
-      continue;
-    ++tried;
-    m.rdt.undoTrialMove();
-  }
-  EXPECT_GT(tried, 100);
+  EXPECT_GT(tryAndUndo(m, someMoves(m, 150, 7), false), 100);
   EXPECT_TRUE(snapshot(m) == before);
   EXPECT_EQ(compareWithFreshComputation(m).total(), 0);
 }
