@@ -299,11 +299,21 @@ PassReport MeshOptimizer::pass(const ResolvedCriteria& criteria)
       // The surface is where the approximation bound lives: a boundary move that leaves
       // more bad restricted facets around its vertex would only be refined again. It is
       // a trial, so taking it back restores the records without oracle queries (on the
-      // elephant, 43% of boundary moves are taken back).
+      // elephant, 43% of boundary moves are taken back). It is judged first on the
+      // facets through the vertex alone, whose count can only grow once the rest is
+      // computed: a move refused there costs no query for the other facets and edges.
       const int badBefore = badFacetsAround(v, criteria);
-      if (!Rdt.trialMove(v, m.to.point, m.to.kind, m.to.index, Rdt.cellsDestroyedByMove(v, m.to.point), nullptr))
+      std::vector<CellHandle> fresh;
+      if (!Rdt.trialRelocate(v, m.to.point, m.to.kind, m.to.index, Rdt.cellsDestroyedByMove(v, m.to.point), &fresh))
         continue;
-      if (badFacetsAround(v, criteria) > badBefore)
+      Rdt.computeTrialFacetsAround(fresh);
+      bool refused = badFacetsAround(v, criteria) > badBefore;
+      if (!refused)
+      {
+        Rdt.completeTrialMove(fresh);
+        refused = badFacetsAround(v, criteria) > badBefore;
+      }
+      if (refused)
       {
         Rdt.undoTrialMove();
         ++report.takenBack;

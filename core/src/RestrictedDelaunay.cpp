@@ -343,6 +343,11 @@ void RestrictedDelaunay::recompute(const std::vector<CellHandle>& fresh)
     return;
   ++Epoch;
   Pool.forEach(fresh.size(), [&](size_t k) { computeCell(fresh[k]); });
+  recomputeFacetsAndEdges(fresh);
+}
+
+void RestrictedDelaunay::recomputeFacetsAndEdges(const std::vector<CellHandle>& fresh)
+{
   // Each facet once, from the first fresh cell that has it (as a serial loop would).
   std::vector<Facet> facets;
   for (CellHandle c : fresh)
@@ -578,7 +583,32 @@ void RestrictedDelaunay::completeTrialMove(const std::vector<CellHandle>& fresh)
 {
   if (!Trial)
     throw std::logic_error("RestrictedDelaunay::completeTrialMove without a trial move");
-  recompute(fresh);
+  if (!Trial->facetsAroundComputed)
+    recompute(fresh);
+  else if (!fresh.empty())
+    recomputeFacetsAndEdges(fresh); // same epoch: the facets already computed are skipped
+}
+
+void RestrictedDelaunay::computeTrialFacetsAround(const std::vector<CellHandle>& fresh)
+{
+  if (!Trial || Trial->facetsAroundComputed)
+    throw std::logic_error("RestrictedDelaunay::computeTrialFacetsAround without a fresh relocated trial");
+  Trial->facetsAroundComputed = true;
+  if (fresh.empty())
+    return;
+  ++Epoch;
+  for (CellHandle c : fresh)
+    computeCell(c);
+  // Both sides of a facet through the vertex are cells of its new star, all fresh.
+  const VertexHandle v = Trial->vertex;
+  for (CellHandle c : fresh)
+    for (int i = 0; i < 4; ++i)
+      if (c->vertex(i) != v && c->has_vertex(v) && c->info().facets[i].epoch != Epoch)
+      {
+        c->info().facets[i].epoch = Epoch;
+        c->neighbor(i)->info().facets[c->neighbor(i)->index(c)].epoch = Epoch;
+        computeFacet(c, i);
+      }
 }
 
 int RestrictedDelaunay::trialSubdomain(CellHandle fresh) const

@@ -86,6 +86,14 @@ public:
                      const std::vector<CellHandle>& region, std::vector<CellHandle>* touched);
   /// Computes the records of a relocated trial's new cells.
   void completeTrialMove(const std::vector<CellHandle>& touched);
+  /// For a relocated trial, the first part of completeTrialMove: the circumcenters of
+  /// the new cells and the records of their facets through the moved vertex, all that
+  /// a judge of the vertex's restricted facets reads. completeTrialMove then computes
+  /// only the rest, so the records end as one recompute leaves them. Until then a facet
+  /// through the vertex that is restricted only because its two sides' sub-domains
+  /// differ (a grazing dual edge) is not marked yet: a count of restricted facets (or of
+  /// bad ones) can only grow when the trial is completed.
+  void computeTrialFacetsAround(const std::vector<CellHandle>& touched);
   static constexpr int UnknownSubdomain = -1;
   /// For a new cell of a relocated trial: the sub-domain of its circumcenter, from the
   /// surface-free ball of one of its interior vertices where that decides it (no query),
@@ -149,6 +157,9 @@ private:
   void cacheVertexDistances(const std::vector<CellHandle>& fresh, bool creases);
   /// The body of update() for a known list of new or invalidated cells (all alive).
   void recompute(const std::vector<CellHandle>& fresh);
+  /// recompute's facet part: every facet of the fresh cells not yet computed in this
+  /// epoch (all of them, unless computeTrialFacetsAround did some), then the rest.
+  void recomputeFacetsAndEdges(const std::vector<CellHandle>& fresh);
   /// The triangulation side of a move: appends the cells it created (or the star, set
   /// in place) to `fresh`, marked invalid; false (nothing changed) if refused.
   bool relocate(VertexHandle v, const Point& p, VertexKind kind, int index, std::vector<CellHandle>& fresh);
@@ -192,6 +203,7 @@ private:
     double creaseDistance, surfaceDistance;
     std::vector<SavedCell> cells;
     std::vector<std::pair<EdgeKey, std::optional<EdgeRecord>>> edges;
+    bool facetsAroundComputed = false; ///< computeTrialFacetsAround ran: cells done, epoch open
   };
   std::unique_ptr<TrialState> Trial;
 };

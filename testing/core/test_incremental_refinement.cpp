@@ -295,6 +295,62 @@ TEST(TrialMoves, TheSubdomainOfARelocatedTrialsCellIsTheOneItsRecordsGet)
   EXPECT_EQ(compareWithFreshComputation(m).total(), 0);
 }
 
+TEST(TrialMoves, AStagedTrialsFacetsAroundItsVertexAreTheOnesItsRecordsGet)
+{
+  // The optimizer judges a boundary move on the facets through its vertex before the
+  // rest is computed: those records must be the final ones (a facet may only become
+  // restricted later, for separating two sub-domains), a trial undone at that stage
+  // must leave every record as it was, and a completed one must be up to date.
+  InternalMesh m(shapes::cylinder(0.5, 2.0, 32, 8), 300, 0.3, 1, cylinderCriteria());
+  const PscMembership membership(m.complex);
+  refineInBatches(m, membership, 6, 1);
+  const RestrictedSnapshot before = snapshot(m);
+  int undone = 0;
+  for (const auto& [v, p] : someMoves(m, 150, 11))
+  {
+    std::vector<CellHandle> fresh;
+    if (!m.rdt.trialRelocate(v, p, v->info().kind, v->info().index, m.rdt.cellsDestroyedByMove(v, p), &fresh))
+      continue;
+    m.rdt.computeTrialFacetsAround(fresh);
+    m.rdt.undoTrialMove();
+    ++undone;
+  }
+  EXPECT_GT(undone, 100);
+  EXPECT_TRUE(snapshot(m) == before);
+
+  int facets = 0, restrictedAround = 0, changed = 0, restrictedLater = 0;
+  for (const auto& [v, p] : someMoves(m, 150, 13))
+  {
+    std::vector<CellHandle> fresh;
+    if (!m.rdt.trialRelocate(v, p, v->info().kind, v->info().index, m.rdt.cellsDestroyedByMove(v, p), &fresh))
+      continue;
+    m.rdt.computeTrialFacetsAround(fresh);
+    std::vector<std::pair<Facet, FacetRecord>> around;
+    for (CellHandle c : fresh)
+      for (int i = 0; i < 4; ++i)
+        if (c->vertex(i) != v && c->has_vertex(v))
+          around.push_back({Facet(c, i), c->info().facets[i]});
+    m.rdt.completeTrialMove(fresh);
+    for (const auto& [f, early] : around)
+    {
+      const FacetRecord& late = f.first->info().facets[f.second];
+      ++facets;
+      restrictedAround += early.restricted;
+      if (!early.restricted && late.restricted)
+        ++restrictedLater;
+      else if (early.restricted != late.restricted || early.patch != late.patch ||
+               (early.restricted && early.surfacePoint != late.surfacePoint))
+        ++changed;
+    }
+    m.rdt.keepTrialMove();
+  }
+  EXPECT_GT(facets, 1000);
+  EXPECT_GT(restrictedAround, 100) << "surface vertices' moves should give restricted facets around them";
+  EXPECT_EQ(changed, 0);
+  EXPECT_LE(restrictedLater, facets / 100);
+  EXPECT_EQ(compareWithFreshComputation(m).total(), 0);
+}
+
 TEST(Threads, TheSameSeedGivesTheSameMeshWithOneAndTwoThreads)
 {
   const InputComplex complex = InputComplex::build(shapes::cylinder(0.5, 2.0, 32, 8));
