@@ -205,7 +205,7 @@ public:
       time(Stats.secondsUpdate);
       for (VertexHandle v : newVertices)
         Optimizer.unlockAround(v);
-      optimize(criteria, passes, 0.0);
+      optimize(criteria, passes, 0.0, true);
 
       mostBad = std::max(mostBad, bad.count());
       if (Monitor)
@@ -218,8 +218,9 @@ public:
 
   /// Algorithm 1's "optimize mesh": up to `passes` passes on an up-to-date restricted
   /// triangulation, each leaving it up to date; stops early once the largest move is
-  /// under `settled` times the local sizing (0: never).
-  void optimize(const ResolvedCriteria& criteria, int passes, double settled)
+  /// under `settled` times the local sizing (0: never). Between batches the optimizer
+  /// leaves out more of the short moves.
+  void optimize(const ResolvedCriteria& criteria, int passes, double settled, bool betweenBatches = false)
   {
     if (Options.optimizer == isotet::Optimizer::None || passes <= 0)
       return;
@@ -227,7 +228,7 @@ public:
     Sizing.update(Tr, criteria);
     for (int k = 0; k < passes; ++k)
     {
-      const PassReport report = Optimizer.pass(criteria);
+      const PassReport report = Optimizer.pass(criteria, betweenBatches);
       ++Stats.optimizationPasses;
       Stats.verticesMoved += report.moved;
       Stats.lockedFraction = report.movable > 0 ? static_cast<double>(report.locked) / report.movable : 0.0;

@@ -214,7 +214,7 @@ bool stretchesPastSizing(VertexHandle v, const Vec3& from, const Vec3& to, const
 } // namespace
 
 std::optional<MeshOptimizer::Move> MeshOptimizer::planMove(VertexHandle v, const VertexRing& ring,
-                                                           const ResolvedCriteria& criteria) const
+                                                           const ResolvedCriteria& criteria, double smallestMove) const
 {
   const Delaunay& tr = Rdt.triangulation();
   const std::optional<Vec3> target =
@@ -235,7 +235,7 @@ std::optional<MeshOptimizer::Move> MeshOptimizer::planMove(VertexHandle v, const
     const ProjectedPoint to = Projection.project(support, x + fraction * step);
     const Vec3 y = toVec(to.point);
     const double relative = distance(x, y) / h;
-    if (relative < Settings.smallestMove)
+    if (relative < smallestMove)
       return std::nullopt;
     // An interior vertex must not raise the ODT energy of its ring; any vertex must
     // keep its restricted tets positive (the energy is infinite otherwise).
@@ -251,8 +251,9 @@ std::optional<MeshOptimizer::Move> MeshOptimizer::planMove(VertexHandle v, const
   return std::nullopt;
 }
 
-PassReport MeshOptimizer::pass(const ResolvedCriteria& criteria)
+PassReport MeshOptimizer::pass(const ResolvedCriteria& criteria, bool betweenBatches)
 {
+  const double smallestMove = betweenBatches ? Settings.smallestMoveBetweenBatches : Settings.smallestMove;
   Delaunay& tr = Rdt.triangulation();
   PassReport report;
   std::vector<VertexHandle> vertices;
@@ -280,7 +281,7 @@ PassReport MeshOptimizer::pass(const ResolvedCriteria& criteria)
     }
     // A vertex that stays (its target is where it is, or every step was refused) is
     // settled: like an excellent one it waits for a neighbour to be inserted or moved.
-    if (auto move = planMove(v, ring, criteria))
+    if (auto move = planMove(v, ring, criteria, smallestMove))
       moves.push_back(*move);
     else
       v->info().locked = true;

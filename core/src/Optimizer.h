@@ -25,6 +25,10 @@ struct OptimizerSettings
   /// Moves shorter than this fraction of the vertex's sizing are not made: they change
   /// no element noticeably and cost a restricted update each.
   double smallestMove = 0.02;
+  /// The same between refinement batches, where the next batch changes the mesh again.
+  /// Measured over seeds 1-3 on the shared models: 0.05 makes a third fewer moves, in
+  /// 22-27% less time, with the same vertex counts (within 0.3%) and worst angles.
+  double smallestMoveBetweenBatches = 0.05;
 };
 
 struct PassReport
@@ -73,7 +77,7 @@ public:
   /// invert a restricted tet of its ring, raise an interior vertex's ODT energy, or
   /// stretch an edge of its ring past the sizing of `criteria` (optimization that
   /// breaks the size criterion only makes refinement insert more vertices).
-  PassReport pass(const ResolvedCriteria& criteria);
+  PassReport pass(const ResolvedCriteria& criteria, bool betweenBatches = false);
   /// Refinement inserted v: its neighbours may need optimizing again.
   void unlockAround(VertexHandle v);
 
@@ -86,7 +90,8 @@ private:
   };
   bool isExcellent(CellHandle c) const;
   int badFacetsAround(VertexHandle v, const ResolvedCriteria& criteria) const;
-  std::optional<Move> planMove(VertexHandle v, const VertexRing& ring, const ResolvedCriteria& criteria) const;
+  std::optional<Move> planMove(VertexHandle v, const VertexRing& ring, const ResolvedCriteria& criteria,
+                               double smallestMove) const;
 
   RestrictedDelaunay& Rdt;
   OptimizerSettings Settings;
