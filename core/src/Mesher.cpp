@@ -87,10 +87,9 @@ void seedUnreachedPatches(RestrictedDelaunay& rdt, const InputComplex& complex, 
 
 /// Final optimization rounds (each followed by refinement of what it broke), and
 /// perturbation attempts (each followed by refinement of what the global checks find
-/// and of the slivers left): the first ones may break criteria, the others keep them.
+/// and of the slivers left).
 constexpr int FinalOptimizationRepeats = 3;
-constexpr int LoosePerturbationAttempts = 2;
-constexpr int PerturbationRepeats = LoosePerturbationAttempts + 3;
+constexpr int PerturbationRepeats = 5;
 /// The final optimization stops once no vertex moves more than this fraction of its sizing.
 constexpr double SettledMove = 0.01;
 /// Refinement with interleaved optimization whose count of bad elements has not reached
@@ -557,21 +556,20 @@ TetMesh meshInCanonicalFrame(const InputComplex& complex, const Criteria& criter
     {
       if (monitor)
         monitor->progress("perturbation", attempt, 0.8);
-      settings.keepCriteria = attempt >= LoosePerturbationAttempts;
       SliverPerturber perturber(rdt, target, settings);
       const PerturbationReport report = perturber.run(monitor);
       if (attempt == 0)
         stats.slivers = report.found;
       stats.perturbationMoves += report.moves;
       stats.sliversLeft = report.left;
-      // Most slivers that resist sit where the surface is at its approximation bound:
-      // the first attempts may break a criterion locally (never the restricted
-      // topology), refinement (without optimization) repairs it, and the new slivers are
-      // perturbed again; the later attempts keep every criterion. The disk condition and
-      // the topology test are global, so they are checked here too. Slivers no move
+      // Every move keeps the criteria where it re-triangulates, but the disk condition
+      // and the topology test are global, so they are checked here. Slivers no move
       // removed are refined away before the next attempt: each joins the first batch as
       // a bad tet, its circumcenter placed as any bad tet's (where that point would
       // encroach the surface or a crease, the element encroached is refined instead).
+      // (Attempts free to break a criterion, refinement repairing it, were tried until
+      // 2026-12-15: the repairs cost the elephant 9-10% more vertices over seeds 1-3,
+      // and a star at 3% sizing kept 11 slivers, down to 0.71 degrees.)
       const bool last = attempt + 1 == PerturbationRepeats;
       std::vector<std::array<VertexHandle, 4>> resisting;
       if (!last && settings.maxRounds > 0) // no rounds: the slivers are left as they are

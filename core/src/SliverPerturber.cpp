@@ -249,7 +249,7 @@ bool SliverPerturber::tryMove(VertexHandle v, const VertexSupport& support, cons
   const bool better = after.improvesOn(before);
   const bool valid = stateAfter.facetHalves == stateBefore.facetHalves &&
                      stateAfter.oneSided <= stateBefore.oneSided && stateAfter.edges == stateBefore.edges &&
-                     (!Settings.keepCriteria || meetsCriteria(touched));
+                     meetsCriteria(touched);
   if (better && valid)
   {
     Rdt.keepTrialMove();

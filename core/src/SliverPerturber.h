@@ -5,7 +5,7 @@
 // attacked from outside, by moving a neighbour into its circumsphere. A move is kept only when the
 // region it re-triangulates has fewer slivers (or, as many, a better worst one) and the
 // restricted triangulation there stays valid: same restricted facets and crease edges
-// in number and, unless the caller refines afterwards, every criterion of 2.2 still met.
+// in number, and every criterion of 2.2 still met.
 #pragma once
 
 #include "MesherTriangulation.h"
@@ -29,9 +29,6 @@ struct PerturbationSettings
   int maxRounds = 20;
   unsigned seed = 0;
   bool preserveTopology = false;
-  /// Refuse moves that break a criterion of 2.2 where they re-triangulate. Off, the
-  /// caller must refine afterwards (the restricted topology is kept either way).
-  bool keepCriteria = true;
 };
 
 struct PerturbationReport
