@@ -31,6 +31,8 @@ struct VertexInfo
   double sizing = 0;          ///< dynamic K-Lipschitz sizing (paper 2.5); 0 until SizingField::update
   bool locked = false;        ///< not optimized until a neighbour is inserted or moved: its restricted
                               ///< tets are all excellent (paper 2.7), or its last planned move was nil
+  bool moveRefused = false;   ///< its last boundary move was taken back: locked until a neighbour is
+                              ///< inserted (a neighbour's move seldom changes what refused it)
 };
 
 /// Restricted state of one facet, stored on both cells that share it.

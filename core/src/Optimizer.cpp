@@ -186,9 +186,23 @@ void MeshOptimizer::unlockAround(VertexHandle v)
 {
   std::vector<VertexHandle> adjacent;
   Rdt.triangulation().finite_adjacent_vertices(v, std::back_inserter(adjacent));
+  adjacent.push_back(v);
   for (VertexHandle u : adjacent)
+  {
     u->info().locked = false;
+    u->info().moveRefused = false;
+  }
+}
+
+void MeshOptimizer::unlockAfterMove(VertexHandle v)
+{
+  std::vector<VertexHandle> adjacent;
+  Rdt.triangulation().finite_adjacent_vertices(v, std::back_inserter(adjacent));
+  for (VertexHandle u : adjacent)
+    if (!u->info().moveRefused)
+      u->info().locked = false;
   v->info().locked = false;
+  v->info().moveRefused = false;
 }
 
 namespace {
@@ -319,13 +333,14 @@ PassReport MeshOptimizer::pass(const ResolvedCriteria& criteria, bool betweenBat
         Rdt.undoTrialMove();
         ++report.takenBack;
         v->info().locked = true;
+        v->info().moveRefused = true;
         continue;
       }
       Rdt.keepTrialMove();
     }
     ++report.moved;
     report.largestMove = std::max(report.largestMove, m.relative);
-    unlockAround(v);
+    unlockAfterMove(v);
   }
   return report;
 }

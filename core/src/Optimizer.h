@@ -78,7 +78,8 @@ public:
   /// stretch an edge of its ring past the sizing of `criteria` (optimization that
   /// breaks the size criterion only makes refinement insert more vertices).
   PassReport pass(const ResolvedCriteria& criteria, bool betweenBatches = false);
-  /// Refinement inserted v: its neighbours may need optimizing again.
+  /// Refinement inserted v: its neighbours may need optimizing again, those whose move
+  /// was refused too.
   void unlockAround(VertexHandle v);
 
 private:
@@ -88,6 +89,10 @@ private:
     ProjectedPoint to;
     double relative;
   };
+  /// The pass moved v: its neighbours may need optimizing again, except those whose
+  /// boundary move was refused (measured on the elephant: 85% of such vertices, tried
+  /// again after a neighbour moved, were refused again).
+  void unlockAfterMove(VertexHandle v);
   bool isExcellent(CellHandle c) const;
   int badFacetsAround(VertexHandle v, const ResolvedCriteria& criteria) const;
   std::optional<Move> planMove(VertexHandle v, const VertexRing& ring, const ResolvedCriteria& criteria,

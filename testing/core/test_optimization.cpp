@@ -224,6 +224,46 @@ TEST(MeshOptimizer, BoundaryMovesTakenBackLeaveEveryRecordTrue)
   expectOnTheComplex(m);
 }
 
+TEST(MeshOptimizer, AVertexWhoseMoveWasRefusedWaitsForAnInsertionNextToIt)
+{
+  // A boundary move taken back is not tried again after a neighbour moves (it was
+  // refused again 85% of the time on the elephant), only after a vertex is inserted
+  // next to it, which unlocks it.
+  Criteria tight;
+  tight.maxEdgeLength = 0.6;
+  tight.approximationError = 0.004;
+  InternalMesh m(shapes::sphere(1.0, {0, 0, 0}, 3), 400, 0.35, 2, tight);
+  MeshOptimizer optimizer(m.rdt, OptimizerSettings{});
+  std::map<int, std::pair<VertexHandle, Point>> refused;
+  int moved = 0;
+  for (int pass = 0; pass < 4; ++pass)
+  {
+    moved += optimizer.pass(m.criteria).moved;
+    for (auto v = m.tr.finite_vertices_begin(); v != m.tr.finite_vertices_end(); ++v)
+      if (v->info().moveRefused && !refused.count(v->info().id))
+        refused[v->info().id] = {v, v->point()};
+  }
+  ASSERT_GT(refused.size(), 20u) << "too few refused moves to see one retried";
+  EXPECT_GT(moved, 50) << "neighbours should have moved around the refused vertices";
+  // Neither moved since its refusal, though neighbours did, and each is still locked.
+  int movedSince = 0, unlocked = 0;
+  for (const auto& [id, entry] : refused)
+  {
+    movedSince += !(entry.first->point() == entry.second);
+    unlocked += !entry.first->info().locked;
+  }
+  EXPECT_EQ(movedSince, 0);
+  EXPECT_EQ(unlocked, 0);
+  // An insertion next to one unlocks it.
+  const VertexHandle v = refused.begin()->second.first;
+  std::vector<VertexHandle> adjacent;
+  m.tr.finite_adjacent_vertices(v, std::back_inserter(adjacent));
+  optimizer.unlockAround(adjacent.front());
+  EXPECT_FALSE(v->info().locked);
+  EXPECT_FALSE(v->info().moveRefused);
+  EXPECT_EQ(compareWithFreshComputation(m).total(), 0);
+}
+
 TEST(MeshOptimizer, TheConsistencyCheckSeesAStaleStar)
 {
   // The check above can fail: a vertex moved behind RestrictedDelaunay's back is seen.
