@@ -352,12 +352,8 @@ void RestrictedDelaunay::recomputeFacetsAndEdges(const std::vector<CellHandle>& 
   std::vector<Facet> facets;
   for (CellHandle c : fresh)
     for (int i = 0; i < 4; ++i)
-      if (c->info().facets[i].epoch != Epoch)
-      {
-        c->info().facets[i].epoch = Epoch;
-        c->neighbor(i)->info().facets[c->neighbor(i)->index(c)].epoch = Epoch;
+      if (claimFacet(c, i))
         facets.emplace_back(c, i);
-      }
   // A cell has 4 facets and 6 edges: no loop below runs in parallel unless this one could.
   if (Pool.parallel(6 * fresh.size()))
     cacheVertexDistances(fresh, DistanceToCreases.hasCreases());
@@ -602,13 +598,22 @@ void RestrictedDelaunay::computeTrialFacetsAround(const std::vector<CellHandle>&
   // Both sides of a facet through the vertex are cells of its new star, all fresh.
   const VertexHandle v = Trial->vertex;
   for (CellHandle c : fresh)
+  {
+    if (!c->has_vertex(v))
+      continue; // a cell filling the hole v left
     for (int i = 0; i < 4; ++i)
-      if (c->vertex(i) != v && c->has_vertex(v) && c->info().facets[i].epoch != Epoch)
-      {
-        c->info().facets[i].epoch = Epoch;
-        c->neighbor(i)->info().facets[c->neighbor(i)->index(c)].epoch = Epoch;
+      if (c->vertex(i) != v && claimFacet(c, i))
         computeFacet(c, i);
-      }
+  }
+}
+
+bool RestrictedDelaunay::claimFacet(CellHandle c, int i)
+{
+  if (c->info().facets[i].epoch == Epoch)
+    return false;
+  c->info().facets[i].epoch = Epoch;
+  c->neighbor(i)->info().facets[c->neighbor(i)->index(c)].epoch = Epoch;
+  return true;
 }
 
 int RestrictedDelaunay::trialSubdomain(CellHandle fresh) const

@@ -68,8 +68,7 @@ public:
                   std::vector<CellHandle>* touched = nullptr);
   /// Every cell a move of v to p destroys or rewrites, in address order.
   std::vector<CellHandle> cellsDestroyedByMove(VertexHandle v, const Point& p) const;
-  /// A move to try (sliver perturbation, and the optimizer's boundary moves, which are
-  /// taken back when they add bad facets): as moveVertex, keeping what it overwrites so
+  /// A move to try: as moveVertex, keeping what it overwrites so
   /// that undoTrialMove() can put the vertex back and restore the records as they were,
   /// without an oracle query. (Recomputing them, as a move back did before, gives the
   /// same records up to rounding: CGAL's circumcenter depends on the order of a cell's
@@ -81,7 +80,9 @@ public:
   /// The first half of trialMove: the vertex is moved and `touched` receives the new
   /// cells, whose records are not computed yet. Then undoTrialMove(), or
   /// completeTrialMove(touched) and the rest as after trialMove. Lets a caller judge a
-  /// move by its geometry (trialSubdomain) before paying for its oracle queries.
+  /// move by its geometry (trialSubdomain) before paying for its oracle queries: the
+  /// sliver perturbation does, and the optimizer's boundary moves (taken back when they
+  /// add bad facets) go through computeTrialFacetsAround first.
   bool trialRelocate(VertexHandle v, const Point& p, VertexKind kind, int index,
                      const std::vector<CellHandle>& region, std::vector<CellHandle>* touched);
   /// Computes the records of a relocated trial's new cells.
@@ -160,6 +161,9 @@ private:
   /// recompute's facet part: every facet of the fresh cells not yet computed in this
   /// epoch (all of them, unless computeTrialFacetsAround did some), then the rest.
   void recomputeFacetsAndEdges(const std::vector<CellHandle>& fresh);
+  /// Whether facet i of c is yet to be computed in this epoch; if so it is marked, on
+  /// both its cells, so that each facet is computed once.
+  bool claimFacet(CellHandle c, int i);
   /// The triangulation side of a move: appends the cells it created (or the star, set
   /// in place) to `fresh`, marked invalid; false (nothing changed) if refused.
   bool relocate(VertexHandle v, const Point& p, VertexKind kind, int index, std::vector<CellHandle>& fresh);
