@@ -198,18 +198,30 @@ std::vector<std::pair<VertexHandle, Point>> someMoves(InternalMesh& m, size_t co
   return moves;
 }
 
-/// Each move as a trial, undone at once: after its records are computed (trialMove), or
-/// straight after the vertex moved (trialRelocate). Returns how many moves were made.
-int tryAndUndo(InternalMesh& m, const std::vector<std::pair<VertexHandle, Point>>& moves, bool computeRecords)
+/// How far a trial goes before it is undone.
+enum class TrialStage
+{
+  Relocated,    ///< the vertex moved, no record computed (trialRelocate)
+  FacetsAround, ///< and the facets through it (computeTrialFacetsAround)
+  Complete,     ///< every record (trialMove)
+};
+
+/// Each move as a trial taken to `stage`, then undone at once. Returns how many moves
+/// were made.
+int tryAndUndo(InternalMesh& m, const std::vector<std::pair<VertexHandle, Point>>& moves, TrialStage stage)
 {
   int tried = 0;
   for (const auto& [v, p] : moves)
   {
     const std::vector<CellHandle> region = m.rdt.cellsDestroyedByMove(v, p);
-    const bool moved = computeRecords ? m.rdt.trialMove(v, p, v->info().kind, v->info().index, region, nullptr)
-                                      : m.rdt.trialRelocate(v, p, v->info().kind, v->info().index, region, nullptr);
+    std::vector<CellHandle> fresh;
+    const bool moved = stage == TrialStage::Complete
+                         ? m.rdt.trialMove(v, p, v->info().kind, v->info().index, region, nullptr)
+                         : m.rdt.trialRelocate(v, p, v->info().kind, v->info().index, region, &fresh);
     if (!moved)
       continue;
+    if (stage == TrialStage::FacetsAround)
+      m.rdt.computeTrialFacetsAround(fresh);
     ++tried;
     m.rdt.undoTrialMove();
   }
@@ -224,7 +236,7 @@ TEST(TrialMoves, AnUndoneTrialLeavesEveryRecordAsItWas)
   const RestrictedSnapshot before = snapshot(m);
   ASSERT_FALSE(before.edges.empty()) << "the cylinder's creases should give restricted edges";
   const long inPlaceBefore = m.rdt.inPlaceMoves();
-  const int tried = tryAndUndo(m, someMoves(m, 150, 3), true);
+  const int tried = tryAndUndo(m, someMoves(m, 150, 3), TrialStage::Complete);
   EXPECT_GT(tried, 100);
   // Both kinds of move were undone: set in place, and re-triangulated (each trial and
   // each undo counts once when in place).
@@ -254,7 +266,7 @@ TEST(TrialMoves, ARelocatedTrialUndoneBeforeItsRecordsLeavesEveryRecordAsItWas)
   const PscMembership membership(m.complex);
   refineInBatches(m, membership, 6, 1);
   const RestrictedSnapshot before = snapshot(m);
-  EXPECT_GT(tryAndUndo(m, someMoves(m, 150, 7), false), 100);
+  EXPECT_GT(tryAndUndo(m, someMoves(m, 150, 7), TrialStage::Relocated), 100);
   EXPECT_TRUE(snapshot(m) == before);
   EXPECT_EQ(compareWithFreshComputation(m).total(), 0);
 }
@@ -305,17 +317,7 @@ TEST(TrialMoves, AStagedTrialsFacetsAroundItsVertexAreTheOnesItsRecordsGet)
   const PscMembership membership(m.complex);
   refineInBatches(m, membership, 6, 1);
   const RestrictedSnapshot before = snapshot(m);
-  int undone = 0;
-  for (const auto& [v, p] : someMoves(m, 150, 11))
-  {
-    std::vector<CellHandle> fresh;
-    if (!m.rdt.trialRelocate(v, p, v->info().kind, v->info().index, m.rdt.cellsDestroyedByMove(v, p), &fresh))
-      continue;
-    m.rdt.computeTrialFacetsAround(fresh);
-    m.rdt.undoTrialMove();
-    ++undone;
-  }
-  EXPECT_GT(undone, 100);
+  EXPECT_GT(tryAndUndo(m, someMoves(m, 150, 11), TrialStage::FacetsAround), 100);
   EXPECT_TRUE(snapshot(m) == before);
 
   int facets = 0, restrictedAround = 0, changed = 0, restrictedLater = 0;
