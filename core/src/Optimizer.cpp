@@ -60,6 +60,18 @@ VertexRing restrictedRing(const Delaunay& tr, VertexHandle v)
   return ring;
 }
 
+bool hasMeshTet(const Delaunay& tr, VertexHandle v)
+{
+  // Most vertices' own cell answers; the star is walked only when it does not.
+  const CellHandle first = v->cell();
+  if (!tr.is_infinite(first) && isMeshTet(first))
+    return true;
+  thread_local std::vector<CellHandle> star;
+  star.clear();
+  tr.incident_cells(v, std::back_inserter(star));
+  return std::any_of(star.begin(), star.end(), [&](CellHandle c) { return !tr.is_infinite(c) && isMeshTet(c); });
+}
+
 std::optional<Vec3> naturalOdtTarget(VertexHandle v, const VertexRing& ring, double lambda)
 {
   const Vec3 x = toVec(v->point());
@@ -270,10 +282,21 @@ PassReport MeshOptimizer::pass(const ResolvedCriteria& criteria, bool betweenBat
   const double smallestMove = betweenBatches ? Settings.smallestMoveBetweenBatches : Settings.smallestMove;
   Delaunay& tr = Rdt.triangulation();
   PassReport report;
+  // A locked vertex is only counted: between batches most vertices are, and building
+  // each one's ring every pass was the optimizer's largest cost on fine meshes.
   std::vector<VertexHandle> vertices;
   for (auto v = tr.finite_vertices_begin(); v != tr.finite_vertices_end(); ++v)
-    if (v->info().kind != VertexKind::Feature && v->info().kind != VertexKind::Far)
+  {
+    if (v->info().kind == VertexKind::Feature || v->info().kind == VertexKind::Far)
+      continue;
+    if (!v->info().locked)
       vertices.push_back(v);
+    else if (hasMeshTet(tr, v))
+    {
+      ++report.movable;
+      ++report.locked;
+    }
+  }
   std::sort(vertices.begin(), vertices.end(),
             [](VertexHandle a, VertexHandle b) { return a->info().id < b->info().id; });
 
@@ -285,11 +308,9 @@ PassReport MeshOptimizer::pass(const ResolvedCriteria& criteria, bool betweenBat
     if (ring.tets.empty())
       continue;
     ++report.movable;
-    if (!v->info().locked &&
-        std::all_of(ring.tets.begin(), ring.tets.end(), [&](CellHandle c) { return isExcellent(c); }))
-      v->info().locked = true;
-    if (v->info().locked)
+    if (std::all_of(ring.tets.begin(), ring.tets.end(), [&](CellHandle c) { return isExcellent(c); }))
     {
+      v->info().locked = true;
       ++report.locked;
       continue;
     }

@@ -56,6 +56,9 @@ struct VertexRing
 
 VertexRing restrictedRing(const Delaunay& tr, VertexHandle v);
 
+/// Whether v is a vertex of some restricted tet, without building its ring.
+bool hasMeshTet(const Delaunay& tr, VertexHandle v);
+
 /// Natural ODT target (paper 2.5): (sum w_T c_T - B/2) / sum w_T, with w_T = |T| / h_T^3
 /// and B = 1/6 sum_(i,p,q) N_ipq (|x_i - x_p|^2 + |x_i - x_q|^2) / h^3 over the boundary
 /// triangles. `lambda` multiplies B instead of -1/2 (tests use it to show the sign matters).
