@@ -462,12 +462,26 @@ bool RestrictedDelaunay::starStaysDelaunay(VertexHandle v, const Point& p) const
   return true;
 }
 
+void RestrictedDelaunay::lowerDistancesAfterMove(VertexInfo& info, VertexKind kind, double moved)
+{
+  // The cached distances only decide which oracle queries can be skipped, so a lower
+  // bound serves as well as the distance: it can only send more queries, whose answers
+  // are exact. A vertex that moves by less than half its distance keeps the old one
+  // less the move (distances are 1-Lipschitz), sparing a query per move; after a
+  // longer move, or a change to a kind whose distance is 0, the next use asks again.
+  auto lowered = [moved](double d) { return d > 0 && moved <= 0.5 * d ? d - moved : -1.0; };
+  info.creaseDistance = kind == VertexKind::Feature || kind == VertexKind::Crease ? -1.0 : lowered(info.creaseDistance);
+  info.surfaceDistance =
+    kind == VertexKind::Interior && info.kind == VertexKind::Interior ? lowered(info.surfaceDistance) : -1.0;
+}
+
 bool RestrictedDelaunay::relocate(VertexHandle v, const Point& p, VertexKind kind, int index,
                                   std::vector<CellHandle>& fresh)
 {
   if (!std::isfinite(p.x() + p.y() + p.z()))
     return false;
   const size_t first = fresh.size();
+  const Vec3 from = toVec(v->point());
   if (starStaysDelaunay(v, p))
   {
     v->set_point(p);
@@ -486,10 +500,9 @@ bool RestrictedDelaunay::relocate(VertexHandle v, const Point& p, VertexKind kin
     std::sort(fresh.begin() + first, fresh.end(),
               [](CellHandle a, CellHandle b) { return a->time_stamp() < b->time_stamp(); });
   }
+  lowerDistancesAfterMove(v->info(), kind, distance(from, toVec(p)));
   v->info().kind = kind;
   v->info().index = index;
-  v->info().creaseDistance = -1;
-  v->info().surfaceDistance = -1;
   for (auto it = fresh.begin() + first; it != fresh.end(); ++it)
     (*it)->info().valid = false;
   return true;

@@ -136,12 +136,22 @@ inline Mismatches compareWithFreshComputation(InternalMesh& m)
     const VertexInfo& info = v->info();
     if (info.restrictedEdges != incident[info.id])
       ++out.vertexCaches;
+    // A cached distance may be a lower bound (after a short move), never more than the
+    // distance: it decides which oracle queries are skipped.
+    auto exceeds = [](double cached, double exact) { return cached > exact * (1 + 1e-12) + 1e-15; };
     if (info.creaseDistance >= 0)
     {
       const double expected = info.kind == VertexKind::Feature || info.kind == VertexKind::Crease
                                 ? 0.0
                                 : fresh(toVec(v->point()));
-      if (info.creaseDistance != expected)
+      if (exceeds(info.creaseDistance, expected))
+        ++out.vertexCaches;
+    }
+    if (info.surfaceDistance >= 0)
+    {
+      const double expected =
+        info.kind == VertexKind::Interior ? m.oracle.closestOnSurface(toVec(v->point())).distance : 0.0;
+      if (exceeds(info.surfaceDistance, expected))
         ++out.vertexCaches;
     }
   }
