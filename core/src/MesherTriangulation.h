@@ -72,6 +72,10 @@ public:
   };
   using Vb::Vb;
   using Has_timestamp = CGAL::Tag_true;
+  // With this flag CGAL's adjacent_vertices marks vertices instead of filling a hash
+  // set (same order, a fraction of the cost: the optimizer asks for every move).
+  using Has_visited_for_vertex_extractor = bool;
+  bool visited_for_vertex_extractor = false;
   std::size_t time_stamp() const { return Stamp; }
   void set_time_stamp(const std::size_t& s) { Stamp = s; }
   VertexInfo& info() { return Info; }
