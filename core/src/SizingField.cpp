@@ -16,7 +16,18 @@ void SizingField::update(const Delaunay& tr, const ResolvedCriteria& criteria)
   std::vector<double> lengthSum(idCount, 0.0);
   std::vector<int> lengthCount(idCount, 0);
   std::vector<VertexHandle> byId(idCount);
-  std::vector<std::vector<int>> neighbours(idCount);
+  // Adjacency in one array (CSR), counted in a first scan: built every batch, a vector
+  // per vertex cost more in allocations than the rest of this function. Each vertex's
+  // neighbours keep the order of the scan (an edge once per restricted tet).
+  std::vector<size_t> firstNeighbour(idCount + 1, 0);
+  for (auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c)
+    if (isMeshTet(c))
+      for (int i = 0; i < 4; ++i)
+        firstNeighbour[c->vertex(i)->info().id + 1] += 3;
+  for (int id = 0; id < idCount; ++id)
+    firstNeighbour[id + 1] += firstNeighbour[id];
+  std::vector<int> neighbours(firstNeighbour[idCount]);
+  std::vector<size_t> filled(firstNeighbour.begin(), firstNeighbour.end() - 1);
   for (auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c)
   {
     if (!isMeshTet(c))
@@ -32,8 +43,8 @@ void SizingField::update(const Delaunay& tr, const ResolvedCriteria& criteria)
           ++lengthCount[x->info().id];
           byId[x->info().id] = x;
         }
-        neighbours[a->info().id].push_back(b->info().id);
-        neighbours[b->info().id].push_back(a->info().id);
+        neighbours[filled[a->info().id]++] = b->info().id;
+        neighbours[filled[b->info().id]++] = a->info().id;
       }
   }
 
@@ -56,8 +67,9 @@ void SizingField::update(const Delaunay& tr, const ResolvedCriteria& criteria)
     if (value > s[id])
       continue;
     const Vec3 p = toVec(byId[id]->point());
-    for (int n : neighbours[id])
+    for (size_t k = firstNeighbour[id]; k < firstNeighbour[id + 1]; ++k)
     {
+      const int n = neighbours[k];
       const double bound = value + K * distance(p, toVec(byId[n]->point()));
       if (bound < s[n])
       {
