@@ -66,7 +66,7 @@ bool hasMeshTet(const Delaunay& tr, VertexHandle v)
   const CellHandle first = v->cell();
   if (!tr.is_infinite(first) && isMeshTet(first))
     return true;
-  thread_local std::vector<CellHandle> star;
+  thread_local std::vector<CellHandle> star; // called for every locked vertex of every pass: no allocation
   star.clear();
   tr.incident_cells(v, std::back_inserter(star));
   return std::any_of(star.begin(), star.end(), [&](CellHandle c) { return !tr.is_infinite(c) && isMeshTet(c); });

@@ -462,7 +462,9 @@ bool RestrictedDelaunay::starStaysDelaunay(VertexHandle v, const Point& p) const
   return true;
 }
 
-void RestrictedDelaunay::lowerDistancesAfterMove(VertexInfo& info, VertexKind kind, double moved)
+namespace {
+/// The caches of a vertex moved by `moved` to become of `kind`: lower bounds or unknown.
+void lowerDistancesAfterMove(VertexInfo& info, VertexKind kind, double moved)
 {
   // The cached distances only decide which oracle queries can be skipped, so a lower
   // bound serves as well as the distance: it can only send more queries, whose answers
@@ -474,6 +476,7 @@ void RestrictedDelaunay::lowerDistancesAfterMove(VertexInfo& info, VertexKind ki
   info.surfaceDistance =
     kind == VertexKind::Interior && info.kind == VertexKind::Interior ? lowered(info.surfaceDistance) : -1.0;
 }
+} // namespace
 
 bool RestrictedDelaunay::relocate(VertexHandle v, const Point& p, VertexKind kind, int index,
                                   std::vector<CellHandle>& fresh)

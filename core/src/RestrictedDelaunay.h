@@ -146,7 +146,7 @@ public:
   /// edge's midpoint, for any finite edge; false when the face misses every crease.
   bool dualCreaseHit(const Edge& e, EdgeRecord& out) const;
   /// Distance from the vertex to the nearest crease, cached in the vertex; after a
-  /// short move, a lower bound of it (lowerDistancesAfterMove). Only for skipping queries.
+  /// short move, a lower bound of it (see relocate). Only for skipping queries.
   double creaseDistance(VertexHandle v) const;
   /// Distance from an interior vertex to the surface (0 for others), cached like
   /// creaseDistance, and likewise possibly a lower bound.
@@ -172,8 +172,6 @@ private:
   void computeCell(CellHandle c);
   /// A radius around the cell's circumcenter that no surface point is inside (0 if none known).
   double surfaceFreeRadius(CellHandle c) const;
-  /// The caches of a vertex moved by `moved` to become of `kind`: lower bounds or unknown.
-  static void lowerDistancesAfterMove(VertexInfo& info, VertexKind kind, double moved);
   void computeFacet(CellHandle c, int i);
   void resolveSubdomains(const std::vector<CellHandle>& fresh);
   void restrictSeparatingFacets(const std::vector<CellHandle>& fresh);
