@@ -28,6 +28,9 @@ struct VertexInfo
   double creaseDistance = -1; ///< distance to the nearest crease; < 0 until first needed
   double surfaceDistance = -1; ///< distance to the surface; < 0 until first needed
   int restrictedEdges = 0;    ///< incident restricted edges: lets most edge look-ups be skipped
+  /// At least the distance to the circumcenter of every incident cell (infinite next to
+  /// an infinite cell): lets the update rule out crease edges without circulating them.
+  double starRadius = 0;
   double sizing = 0;          ///< dynamic K-Lipschitz sizing (paper 2.5); 0 until SizingField::update
   bool locked = false;        ///< not optimized until a neighbour is inserted or moved: its restricted
                               ///< tets are all excellent (paper 2.7), or its last planned move was nil

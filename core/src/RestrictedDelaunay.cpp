@@ -229,6 +229,39 @@ bool RestrictedDelaunay::dualCreaseHit(const Edge& e, EdgeRecord& out) const
   return true;
 }
 
+void RestrictedDelaunay::raiseStarRadii(const std::vector<CellHandle>& fresh)
+{
+  // Every cell is fresh once, in this call, when created (an undone trial's cells come
+  // back with the records they had), so raising the bound here keeps it a bound.
+  for (CellHandle c : fresh)
+  {
+    const bool infinite = Tr.is_infinite(c);
+    const Vec3 center = toVec(c->info().circumcenter);
+    for (int i = 0; i < 4; ++i)
+    {
+      const VertexHandle v = c->vertex(i);
+      if (Tr.is_infinite(v))
+        continue;
+      // The same expression as dualCreaseHit's, so that the bound holds to the last bit.
+      const double r = infinite ? std::numeric_limits<double>::infinity() : distance(center, toVec(v->point()));
+      double& bound = v->info().starRadius;
+      bound = std::isnan(r) ? std::numeric_limits<double>::infinity() : std::max(bound, r);
+    }
+  }
+}
+
+bool RestrictedDelaunay::creaseOutOfReach(const Edge& e) const
+{
+  // dualCreaseHit's first test with each endpoint's star radius for the edge's largest
+  // circumradius (its cells are in both stars): decided without touching those cells.
+  const double margin = 1 + 1e-9; // b's distances to the circumcenters round apart from a's
+  auto outOfReach = [&](VertexHandle v) {
+    const double radius = v->info().starRadius;
+    return radius < std::numeric_limits<double>::infinity() && creaseDistance(v) > radius * margin;
+  };
+  return outOfReach(e.first->vertex(e.second)) || outOfReach(e.first->vertex(e.third));
+}
+
 void RestrictedDelaunay::countIncident(const EdgeRecord& e, int change)
 {
   e.a->info().restrictedEdges += change;
@@ -363,6 +396,8 @@ void RestrictedDelaunay::recomputeFacetsAndEdges(const std::vector<CellHandle>& 
   if (!DistanceToCreases.hasCreases())
     return;
 
+  raiseStarRadii(fresh);
+
   // A Voronoi face changes only when one of the edge's incident cells is new, so the
   // new cells' edges are the dirty ones. Any edge may be restricted (a surface vertex
   // next to a crease often owns part of it); dualCreaseHit rules most out cheaply.
@@ -416,7 +451,9 @@ void RestrictedDelaunay::recomputeFacetsAndEdges(const std::vector<CellHandle>& 
 
   std::vector<EdgeRecord> records(dirty.size());
   std::vector<char> restricted(dirty.size(), 0);
-  Pool.forEach(dirty.size(), [&](size_t k) { restricted[k] = dualCreaseHit(dirty[k].second, records[k]); });
+  Pool.forEach(dirty.size(), [&](size_t k) {
+    restricted[k] = !creaseOutOfReach(dirty[k].second) && dualCreaseHit(dirty[k].second, records[k]);
+  });
   for (size_t k = 0; k < dirty.size(); ++k)
   {
     const EdgeKey& key = dirty[k].first;
@@ -504,6 +541,7 @@ bool RestrictedDelaunay::relocate(VertexHandle v, const Point& p, VertexKind kin
               [](CellHandle a, CellHandle b) { return a->time_stamp() < b->time_stamp(); });
   }
   lowerDistancesAfterMove(v->info(), kind, distance(from, toVec(p)));
+  v->info().starRadius = 0; // its whole new star is among the fresh cells
   v->info().kind = kind;
   v->info().index = index;
   for (auto it = fresh.begin() + first; it != fresh.end(); ++it)
@@ -562,6 +600,7 @@ bool RestrictedDelaunay::trialRelocate(VertexHandle v, const Point& p, VertexKin
   trial->index = v->info().index;
   trial->creaseDistance = v->info().creaseDistance;
   trial->surfaceDistance = v->info().surfaceDistance;
+  trial->starRadius = v->info().starRadius;
   trial->cells.reserve(region.size());
   for (CellHandle c : region)
     trial->cells.push_back({vertexSetOf(c), {c->vertex(0), c->vertex(1), c->vertex(2), c->vertex(3)}, c->info()});
@@ -699,6 +738,7 @@ void RestrictedDelaunay::undoTrialMove()
   }
   v->info().creaseDistance = trial->creaseDistance;
   v->info().surfaceDistance = trial->surfaceDistance;
+  v->info().starRadius = trial->starRadius;
   for (size_t k = 0; k < fresh.size(); ++k)
   {
     const CellHandle c = fresh[k];

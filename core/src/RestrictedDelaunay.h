@@ -175,6 +175,10 @@ private:
   void computeFacet(CellHandle c, int i);
   void resolveSubdomains(const std::vector<CellHandle>& fresh);
   void restrictSeparatingFacets(const std::vector<CellHandle>& fresh);
+  /// Raises each vertex's starRadius to the fresh cells' circumradii.
+  void raiseStarRadii(const std::vector<CellHandle>& fresh);
+  /// The edge's dual face surely misses every crease, by its endpoints' star radii.
+  bool creaseOutOfReach(const Edge& e) const;
   void countIncident(const EdgeRecord& e, int change);
   /// Stores a restricted edge's record (new or changed).
   void keepEdge(const EdgeKey& key, const EdgeRecord& record);
@@ -206,7 +210,7 @@ private:
     Point from;
     VertexKind kind;
     int index;
-    double creaseDistance, surfaceDistance;
+    double creaseDistance, surfaceDistance, starRadius;
     std::vector<SavedCell> cells;
     std::vector<std::pair<EdgeKey, std::optional<EdgeRecord>>> edges;
     bool facetsAroundComputed = false; ///< computeTrialFacetsAround ran: cells done, epoch open

@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <array>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -145,6 +146,18 @@ inline Mismatches compareWithFreshComputation(InternalMesh& m)
                                 ? 0.0
                                 : fresh(toVec(v->point()));
       if (exceeds(info.creaseDistance, expected))
+        ++out.vertexCaches;
+    }
+    if (fresh.hasCreases())
+    {
+      // The star radius bounds the distance to every incident circumcenter.
+      std::vector<CellHandle> star;
+      tr.incident_cells(v, std::back_inserter(star));
+      double farthest = 0;
+      for (CellHandle c : star)
+        farthest = std::max(farthest, tr.is_infinite(c) ? std::numeric_limits<double>::infinity()
+                                                        : distance(toVec(cachedCenter(c)), toVec(v->point())));
+      if (info.starRadius * (1 + 1e-12) < farthest)
         ++out.vertexCaches;
     }
     if (info.surfaceDistance >= 0)
