@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -401,24 +402,47 @@ void RestrictedDelaunay::recomputeFacetsAndEdges(const std::vector<CellHandle>& 
   // A Voronoi face changes only when one of the edge's incident cells is new, so the
   // new cells' edges are the dirty ones. Any edge may be restricted (a surface vertex
   // next to a crease often owns part of it); dualCreaseHit rules most out cheaply.
-  std::vector<std::pair<EdgeKey, Edge>> dirty;
-  std::vector<VertexHandle> corners; // vertices of fresh cells with restricted edges
-  for (CellHandle c : fresh)
+  // Each edge once, as met first in the fresh cells' order (its circulation starts
+  // there), sorted by key: the keys packed in 64 bits with the meeting order to break
+  // ties sort like a stable sort of the edges, at a fraction of its cost.
+  struct Occurrence
   {
+    std::uint64_t key;
+    std::uint32_t slot; ///< fresh cell index * 6 + edge index
+    bool operator<(const Occurrence& o) const { return key != o.key ? key < o.key : slot < o.slot; }
+  };
+  static constexpr int EdgeEnds[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+  auto ordered = [](int id) { return static_cast<std::uint32_t>(id) ^ 0x80000000u; }; // keeps int order
+  std::vector<Occurrence> occurrences;
+  occurrences.reserve(6 * fresh.size());
+  std::vector<VertexHandle> corners; // vertices of fresh cells with restricted edges
+  for (size_t k = 0; k < fresh.size(); ++k)
+  {
+    const CellHandle c = fresh[k];
     if (Tr.is_infinite(c))
       continue;
     for (int i = 0; i < 4; ++i)
-    {
       if (c->vertex(i)->info().restrictedEdges > 0)
         corners.push_back(c->vertex(i));
-      for (int j = i + 1; j < 4; ++j)
-        dirty.emplace_back(edgeKey(c->vertex(i), c->vertex(j)), Edge(c, i, j));
+    for (int e = 0; e < 6; ++e)
+    {
+      const EdgeKey key = edgeKey(c->vertex(EdgeEnds[e][0]), c->vertex(EdgeEnds[e][1]));
+      occurrences.push_back({(std::uint64_t(ordered(key.first)) << 32) | ordered(key.second),
+                             static_cast<std::uint32_t>(6 * k + e)});
     }
   }
+  std::sort(occurrences.begin(), occurrences.end());
+  std::vector<std::pair<EdgeKey, Edge>> dirty;
+  dirty.reserve(occurrences.size() / 3);
+  for (size_t k = 0; k < occurrences.size(); ++k)
+  {
+    if (k > 0 && occurrences[k].key == occurrences[k - 1].key)
+      continue;
+    const CellHandle c = fresh[occurrences[k].slot / 6];
+    const int* ends = EdgeEnds[occurrences[k].slot % 6];
+    dirty.emplace_back(edgeKey(c->vertex(ends[0]), c->vertex(ends[1])), Edge(c, ends[0], ends[1]));
+  }
   auto byKey = [](const std::pair<EdgeKey, Edge>& x, const std::pair<EdgeKey, Edge>& y) { return x.first < y.first; };
-  std::stable_sort(dirty.begin(), dirty.end(), byKey);
-  dirty.erase(std::unique(dirty.begin(), dirty.end(), [](const auto& x, const auto& y) { return x.first == y.first; }),
-              dirty.end());
 
   // An edge that disappeared belonged to a destroyed cell, whose place new cells took:
   // both its endpoints are vertices of fresh cells. Checking the restricted edges
