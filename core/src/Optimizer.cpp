@@ -25,10 +25,9 @@ double density(double h) { return h > 0 ? 1.0 / (h * h * h) : 1.0; }
 VertexRing restrictedRing(const Delaunay& tr, VertexHandle v)
 {
   VertexRing ring;
-  std::vector<CellHandle> star;
-  tr.incident_cells(v, std::back_inserter(star));
+  tr.incident_cells(v, std::back_inserter(ring.star));
   const Vec3 x = toVec(v->point());
-  for (CellHandle c : star)
+  for (CellHandle c : ring.star)
   {
     if (tr.is_infinite(c) || !isMeshTet(c))
       continue;
@@ -108,9 +107,7 @@ std::optional<Vec3> lloydTarget(const Delaunay& tr, VertexHandle v, const Vertex
 {
   if (!ring.boundary.empty())
     return std::nullopt;
-  std::vector<CellHandle> star;
-  tr.incident_cells(v, std::back_inserter(star));
-  if (star.size() != ring.tets.size())
+  if (ring.star.size() != ring.tets.size())
     return std::nullopt; // some incident cell is not a restricted tet: not interior
   const Vec3 x = toVec(v->point());
   std::vector<Edge> edges;
@@ -247,14 +244,15 @@ std::optional<MeshOptimizer::Move> MeshOptimizer::planMove(VertexHandle v, const
     Settings.rule == Optimizer::Lloyd ? lloydTarget(tr, v, ring) : naturalOdtTarget(v, ring);
   if (!target)
     return std::nullopt;
-  const VertexSupport support = Projection.supportOf(v);
+  const VertexSupport support = Projection.supportOf(v, ring.star);
   if (support.kind == VertexKind::Feature || support.kind == VertexKind::Far)
     return std::nullopt;
   const Vec3 x = toVec(v->point());
   const Vec3 step = *target - x;
   const double h = SizingField::at(v) > 0 ? SizingField::at(v) : 1.0;
   const bool interior = support.kind == VertexKind::Interior;
-  const double energyBefore = interior ? localOdtEnergy(v, x, ring.tets) : 0.0;
+  // Only once a step is long enough to be made: most plans end at the length test.
+  std::optional<double> energyBefore;
   double fraction = 1.0;
   for (int attempt = 0; attempt < 4; ++attempt, fraction *= 0.5)
   {
@@ -268,7 +266,9 @@ std::optional<MeshOptimizer::Move> MeshOptimizer::planMove(VertexHandle v, const
     const double energyAfter = localOdtEnergy(v, y, ring.tets);
     if (energyAfter == std::numeric_limits<double>::infinity())
       continue;
-    if (interior && energyAfter > energyBefore)
+    if (interior && !energyBefore)
+      energyBefore = localOdtEnergy(v, x, ring.tets);
+    if (interior && energyAfter > *energyBefore)
       continue;
     if (stretchesPastSizing(v, x, y, ring, criteria))
       continue;

@@ -44,6 +44,7 @@ struct PassReport
 /// those through the vertex that bound the restricted region (boundary triangles).
 struct VertexRing
 {
+  std::vector<CellHandle> star; ///< every incident cell, as incident_cells lists them
   std::vector<CellHandle> tets;
   struct Triangle
   {

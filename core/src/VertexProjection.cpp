@@ -13,6 +13,16 @@ VertexSupport VertexProjection::supportOf(VertexHandle v) const
   const VertexInfo& info = v->info();
   if (info.kind == VertexKind::Feature || info.kind == VertexKind::Far)
     return {info.kind, info.index};
+  std::vector<CellHandle> star;
+  Rdt.triangulation().incident_cells(v, std::back_inserter(star));
+  return supportOf(v, star);
+}
+
+VertexSupport VertexProjection::supportOf(VertexHandle v, const std::vector<CellHandle>& star) const
+{
+  const VertexInfo& info = v->info();
+  if (info.kind == VertexKind::Feature || info.kind == VertexKind::Far)
+    return {info.kind, info.index};
   const Delaunay& tr = Rdt.triangulation();
   if (info.restrictedEdges > 0)
   {
@@ -26,8 +36,6 @@ VertexSupport VertexProjection::supportOf(VertexHandle v) const
     if (crease >= 0)
       return {VertexKind::Crease, crease};
   }
-  std::vector<CellHandle> star;
-  tr.incident_cells(v, std::back_inserter(star));
   int patch = -1;
   for (CellHandle c : star)
     for (int i = 0; i < 4; ++i)

@@ -8,6 +8,8 @@
 
 #include "MesherTriangulation.h"
 
+#include <vector>
+
 namespace isotet::detail {
 
 class RestrictedDelaunay;
@@ -35,6 +37,8 @@ public:
   }
 
   VertexSupport supportOf(VertexHandle v) const;
+  /// The same, from v's star (every incident cell) when the caller has walked it.
+  VertexSupport supportOf(VertexHandle v, const std::vector<CellHandle>& star) const;
   /// The closest point of the support to x (x itself for interior vertices).
   ProjectedPoint project(const VertexSupport& support, const Vec3& x) const;
   /// The part of a displacement d at x that stays on the support: its component along
