@@ -490,12 +490,14 @@ void RestrictedDelaunay::recomputeFacetsAndEdges(const std::vector<CellHandle>& 
   }
 }
 
-bool RestrictedDelaunay::starStaysDelaunay(VertexHandle v, const Point& p) const
+bool RestrictedDelaunay::starStaysDelaunay(VertexHandle v, const Point& p, std::vector<CellHandle>* starOut) const
 {
   // Every cell of the star must stay positively oriented with v at p, and no neighbour
   // across any of its facets may have its opposite vertex inside or on the moved sphere:
   // local Delaunay on every facet touching the star means Delaunay everywhere.
-  std::vector<CellHandle> star;
+  thread_local std::vector<CellHandle> buffer;
+  std::vector<CellHandle>& star = starOut ? *starOut : buffer;
+  star.clear();
   Tr.incident_cells(v, std::back_inserter(star));
   for (CellHandle c : star)
   {
@@ -511,6 +513,10 @@ bool RestrictedDelaunay::starStaysDelaunay(VertexHandle v, const Point& p) const
       const CellHandle n = c->neighbor(i);
       if (Tr.is_infinite(n))
         continue; // the convex hull is the far corners' and never moves
+      // A facet through v lies between two cells of the star: the exact test gives the
+      // same answer from either side, so it is made from the one of the lower address.
+      if (c->vertex(i) != v && n < c)
+        continue;
       const VertexHandle opposite = n->vertex(n->index(c));
       const Point& o = opposite == v ? p : opposite->point();
       // Cospherical counts as a change: CGAL breaks such ties by a symbolic perturbation
@@ -546,11 +552,12 @@ bool RestrictedDelaunay::relocate(VertexHandle v, const Point& p, VertexKind kin
     return false;
   const size_t first = fresh.size();
   const Vec3 from = toVec(v->point());
-  if (starStaysDelaunay(v, p))
+  thread_local std::vector<CellHandle> star;
+  if (starStaysDelaunay(v, p, &star))
   {
     v->set_point(p);
     ++InPlaceMoves;
-    Tr.incident_cells(v, std::back_inserter(fresh));
+    fresh.insert(fresh.end(), star.begin(), star.end());
   }
   else
   {

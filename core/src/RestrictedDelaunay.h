@@ -104,8 +104,9 @@ public:
   void undoTrialMove();
   /// Keeps the last trial move.
   void keepTrialMove();
-  /// Moving v to p keeps its star's cells (each stays positive and locally Delaunay).
-  bool starStaysDelaunay(VertexHandle v, const Point& p) const;
+  /// Moving v to p keeps its star's cells (each stays positive and locally Delaunay);
+  /// the star walked goes to `star` if given.
+  bool starStaysDelaunay(VertexHandle v, const Point& p, std::vector<CellHandle>* star = nullptr) const;
   /// Moves so far that set the point in place (the star stayed Delaunay, no new cells).
   long inPlaceMoves() const { return InPlaceMoves; }
   /// update() calls so far that visited the noted stars only, and that scanned every cell.
