@@ -48,6 +48,24 @@ void SizingField::update(const Delaunay& tr, const ResolvedCriteria& criteria)
       }
   }
 
+  // An edge is listed once per restricted tet through it (about five times): its later
+  // listings could only offer the same bound again, so each vertex keeps the first.
+  std::vector<size_t> uniqueEnd(idCount);
+  std::vector<int> seenFrom(idCount, -1);
+  for (int id = 0; id < idCount; ++id)
+  {
+    size_t end = firstNeighbour[id];
+    for (size_t k = firstNeighbour[id]; k < filled[id]; ++k)
+    {
+      const int n = neighbours[k];
+      if (seenFrom[n] == id)
+        continue;
+      seenFrom[n] = id;
+      neighbours[end++] = n;
+    }
+    uniqueEnd[id] = end;
+  }
+
   std::vector<double> s(idCount, 0.0);
   using Entry = std::pair<double, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
@@ -67,7 +85,7 @@ void SizingField::update(const Delaunay& tr, const ResolvedCriteria& criteria)
     if (value > s[id])
       continue;
     const Vec3 p = toVec(byId[id]->point());
-    for (size_t k = firstNeighbour[id]; k < firstNeighbour[id + 1]; ++k)
+    for (size_t k = firstNeighbour[id]; k < uniqueEnd[id]; ++k)
     {
       const int n = neighbours[k];
       const double bound = value + K * distance(p, toVec(byId[n]->point()));
