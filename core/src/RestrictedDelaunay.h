@@ -105,7 +105,7 @@ public:
   /// else from the oracle's inside test.
   int trialSubdomain(CellHandle fresh) const;
   /// The same for a cell that moving `moved` would create, before the move: its
-  /// vertices and points (in any order: both compute in the order of the ids), and the cells the move destroys (`region`, as
+  /// vertices and points in cell order, and the cells the move destroys (`region`, as
   /// cellsDestroyedByMove gives them, records intact).
   int subdomainAfterMove(VertexHandle moved, const std::array<VertexHandle, 4>& vertices,
                          const std::array<Point, 4>& points, const std::vector<CellHandle>& region) const;
@@ -188,8 +188,8 @@ private:
   /// trialSubdomain's rule, with `knownNear(u, radius)` giving the sub-domain of a cell
   /// of u (as it was before the move) whose circumcenter is nearer to u than radius.
   template <class KnownNear>
-  int subdomainByFreeBalls(VertexHandle moved, std::array<VertexHandle, 4> vertices, std::array<Point, 4> points,
-                           KnownNear&& knownNear) const;
+  int subdomainByFreeBalls(VertexHandle moved, const std::array<VertexHandle, 4>& vertices,
+                           const std::array<Point, 4>& points, KnownNear&& knownNear) const;
   /// Raises each vertex's starRadius to the fresh cells' circumradii.
   void raiseStarRadii(const std::vector<CellHandle>& fresh);
   /// The edge's dual face surely misses every crease, by its endpoints' star radii.

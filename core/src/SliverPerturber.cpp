@@ -60,19 +60,6 @@ Vec3 unit(const Vec3& v)
   return n > 0 ? (1.0 / n) * v : Vec3{0, 0, 0};
 }
 
-/// Smallest dihedral angle of a tet given by vertices and points, computed in the order
-/// of the vertex ids: the same bits for a cell predicted before a move and made by it.
-double minDihedralById(std::array<VertexHandle, 4> vertices, std::array<Vec3, 4> points)
-{
-  std::array<int, 4> order{0, 1, 2, 3};
-  std::sort(order.begin(), order.end(),
-            [&](int a, int b) { return vertices[a]->info().id < vertices[b]->info().id; });
-  std::array<Vec3, 4> sorted;
-  for (int k = 0; k < 4; ++k)
-    sorted[k] = points[order[k]];
-  return minDihedralOf(sorted);
-}
-
 bool isMember(const std::vector<CellHandle>& sorted, CellHandle c)
 {
   return std::binary_search(sorted.begin(), sorted.end(), c);
@@ -220,8 +207,7 @@ bool SliverPerturber::relocatedRejects(const std::vector<CellHandle>& fresh, con
   {
     if (Rdt.triangulation().is_infinite(c) || hasFarCorner(c))
       continue;
-    const double angle =
-      minDihedralById({c->vertex(0), c->vertex(1), c->vertex(2), c->vertex(3)}, cellPointsWith(c));
+    const double angle = minDihedral(c);
     if (angle < matters && Rdt.trialSubdomain(c) > 0)
       after.add(angle, Settings.sliverBound);
   }
@@ -231,11 +217,11 @@ bool SliverPerturber::relocatedRejects(const std::vector<CellHandle>& fresh, con
 bool SliverPerturber::sureCellsReject(VertexHandle v, const Point& to, const std::vector<Facet>& boundary,
                                       const std::vector<CellHandle>& region, const Quality& before) const
 {
-  // The cells the move surely creates are among those relocatedRejects judges, which
-  // computes in vertex-id order as this does: the same angles and sub-domains. When
-  // they alone are no better than `before`, all of them are not either (more cells
-  // only add slivers or lower the worst angle), and the move is refused without making
-  // it and taking it back, two re-triangulations.
+  // The cells the move surely creates are among those relocatedRejects judges, with the
+  // same vertex order (CGAL builds each from its conflict cell), so the same angles and
+  // sub-domains: when they alone are no better than `before`, all of them are not
+  // either (more cells only add slivers or lower the worst angle), and the move is
+  // refused without making it and taking it back, two re-triangulations.
   const Delaunay& tr = Rdt.triangulation();
   const double matters = std::max(Settings.sliverBound, before.worst + WorstAngleGain);
   Quality after;
@@ -259,7 +245,7 @@ bool SliverPerturber::sureCellsReject(VertexHandle v, const Point& to, const std
     std::array<Vec3, 4> p;
     for (int j = 0; j < 4; ++j)
       p[j] = toVec(points[j]);
-    const double angle = minDihedralById(vertices, p);
+    const double angle = minDihedralOf(p);
     if (angle < matters && Rdt.subdomainAfterMove(v, vertices, points, region) > 0)
       after.add(angle, Settings.sliverBound);
   }
