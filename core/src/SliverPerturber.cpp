@@ -214,44 +214,6 @@ bool SliverPerturber::relocatedRejects(const std::vector<CellHandle>& fresh, con
   return !after.improvesOn(before);
 }
 
-bool SliverPerturber::sureCellsReject(VertexHandle v, const Point& to, const std::vector<Facet>& boundary,
-                                      const std::vector<CellHandle>& region, const Quality& before) const
-{
-  // The cells the move surely creates are among those relocatedRejects judges, with the
-  // same vertex order (CGAL builds each from its conflict cell), so the same angles and
-  // sub-domains: when they alone are no better than `before`, all of them are not
-  // either (more cells only add slivers or lower the worst angle), and the move is
-  // refused without making it and taking it back, two re-triangulations.
-  const Delaunay& tr = Rdt.triangulation();
-  const double matters = std::max(Settings.sliverBound, before.worst + WorstAngleGain);
-  Quality after;
-  for (const Facet& f : boundary)
-  {
-    const CellHandle c = f.first;
-    std::array<VertexHandle, 4> vertices;
-    std::array<Point, 4> points;
-    bool made = true;
-    for (int j = 0; j < 4 && made; ++j)
-    {
-      vertices[j] = j == f.second ? v : c->vertex(j);
-      // A cell through v's old position goes when v leaves it; one with a far corner
-      // or the infinite vertex is no mesh tet.
-      made = (j == f.second || vertices[j] != v) && !tr.is_infinite(vertices[j]) &&
-             vertices[j]->info().kind != VertexKind::Far;
-      points[j] = j == f.second ? to : vertices[j]->point();
-    }
-    if (!made)
-      continue;
-    std::array<Vec3, 4> p;
-    for (int j = 0; j < 4; ++j)
-      p[j] = toVec(points[j]);
-    const double angle = minDihedralOf(p);
-    if (angle < matters && Rdt.subdomainAfterMove(v, vertices, points, region) > 0)
-      after.add(angle, Settings.sliverBound);
-  }
-  return !after.improvesOn(before);
-}
-
 bool SliverPerturber::tryMove(VertexHandle v, const VertexSupport& support, const Vec3& wanted)
 {
   // A flat sliver's gradients can be infinite: such a direction is no move.
@@ -262,8 +224,7 @@ bool SliverPerturber::tryMove(VertexHandle v, const VertexSupport& support, cons
   if (to.point == from)
     return false;
 
-  std::vector<Facet> boundary;
-  const std::vector<CellHandle> region = Rdt.cellsDestroyedByMove(v, to.point, &boundary);
+  const std::vector<CellHandle> region = Rdt.cellsDestroyedByMove(v, to.point);
   const Quality before = quality(region);
   {
     std::vector<CellHandle> star;
@@ -271,8 +232,6 @@ bool SliverPerturber::tryMove(VertexHandle v, const VertexSupport& support, cons
     if (previewRejects(v, toVec(to.point), quality(star)))
       return false;
   }
-  if (sureCellsReject(v, to.point, boundary, region, before))
-    return false;
   const RestrictedState stateBefore = restrictedState(region);
 
   std::vector<CellHandle> touched;
