@@ -3,6 +3,7 @@
 #include "../../core/src/InitialSamples.h"
 #include "../../core/src/PscMembership.h"
 #include "../../core/src/RefinementCriteria.h"
+#include "../../core/src/RobustCircumcenter.h"
 #include "TestShapes.h"
 #include "isotet/InputComplex.h"
 
@@ -150,4 +151,26 @@ TEST(MesherComponents, InitialSamplesCoverFeaturesCreasesAndPatches)
       EXPECT_NEAR(std::abs(x), 0.5 + cube.bounds().diagonal(), 1e-12);
   }
   EXPECT_EQ(distinct.size(), 8u);
+}
+
+TEST(MesherComponents, CircumcenterOfANearlyFlatCellIsEquidistantFromItsVertices)
+{
+  // A nearly flat cell met on testing/data/star.off at 3% (canonical frame): two of its
+  // vertices on one vertical crease, the other two nearly in the plane through it. The
+  // floating-point construction lands far from the true center (so this case needs the
+  // exact one), which must be as far from all four points.
+  using isotet::detail::Point;
+  const Point p(-0.10559336458398406, 0.24568210022289957, -0.15771933368468716);
+  const Point q(-0.12330978551436579, 0.22499999989485378, -0.15771933368468716);
+  const Point r(-0.11022274218524639, 0.24027777773688758, -0.13143277807057263);
+  const Point s(-0.12330978551436579, 0.22499999989485381, -0.13687856205551241);
+  auto spread = [&](const Point& c) {
+    const double d = CGAL::squared_distance(c, p);
+    double worst = 0;
+    for (const Point* x : {&q, &r, &s})
+      worst = std::max(worst, std::abs(CGAL::squared_distance(c, *x) - d) / d);
+    return worst;
+  };
+  EXPECT_GT(spread(CGAL::circumcenter(p, q, r, s)), 1e-6) << "the floating-point construction is off here";
+  EXPECT_LT(spread(isotet::detail::robustCircumcenter(p, q, r, s)), 1e-9);
 }

@@ -126,3 +126,26 @@ TEST(MesherModels, PartWithFinerCriteriaAndAManifoldBoundary)
     creaseVertices += d == 1;
   EXPECT_GT(creaseVertices, 0);
 }
+
+TEST(MesherModels, StarPrismRefinesAtThreePercentWithoutStalling)
+{
+  // Refinement alone on testing/data/star.off at 3% of the diagonal used to stall with
+  // 1439 vertices and 400 elements left: nearly flat cells on its flat faces got
+  // floating-point circumcenters far from their true ones, so crease points computed
+  // from their Voronoi faces lay near other vertices and every Steiner point was refused.
+  SurfaceInput input = readSurfaceFile(std::string(ISOTET_DATA_DIR) + "/star.off");
+  input.sharpEdges = detectSharpEdges(input.points, input.faces, 60);
+  const InputComplex complex = InputComplex::build(input);
+  Criteria criteria;
+  criteria.maxEdgeLength = 0.03 * complex.bounds().diagonal();
+  criteria.approximationError = 0.002 * complex.bounds().diagonal();
+  MeshOptions options;
+  options.optimizer = Optimizer::None;
+  options.perturbSlivers = false;
+  const TetMesh mesh = generateMesh(complex, criteria, options);
+  std::printf("star at 3%%: %zu vertices, %d elements left\n", mesh.points.size(), mesh.stats.remainingBadElements);
+  expectValidMesh(mesh);
+  EXPECT_EQ(mesh.stats.remainingBadElements, 0);
+  expectCriteriaMet(mesh, criteria, criteria.maxEdgeLength);
+  EXPECT_GT(mesh.points.size(), 5000u);
+}
