@@ -401,7 +401,8 @@ void RestrictedDelaunay::recomputeFacetsAndEdges(const std::vector<CellHandle>& 
 
   // A Voronoi face changes only when one of the edge's incident cells is new, so the
   // new cells' edges are the dirty ones. Any edge may be restricted (a surface vertex
-  // next to a crease often owns part of it); dualCreaseHit rules most out cheaply.
+  // next to a crease often owns part of it); the star radii and dualCreaseHit rule most
+  // out cheaply.
   // Each edge once, as met first in the fresh cells' order (its circulation starts
   // there), sorted by key: the keys packed in 64 bits with the meeting order to break
   // ties sort like a stable sort of the edges, at a fraction of its cost.
