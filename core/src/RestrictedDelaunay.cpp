@@ -232,8 +232,9 @@ bool RestrictedDelaunay::dualCreaseHit(const Edge& e, EdgeRecord& out) const
 
 void RestrictedDelaunay::raiseStarRadii(const std::vector<CellHandle>& fresh)
 {
-  // Every cell is fresh once, in this call, when created (an undone trial's cells come
-  // back with the records they had), so raising the bound here keeps it a bound.
+  // Every new cell passes through here once (from recompute or completeTrialMove), and
+  // an undone trial's cells come back with the records they had: raising the bound
+  // here keeps it a bound for every cell that exists.
   for (CellHandle c : fresh)
   {
     const bool infinite = Tr.is_infinite(c);

@@ -133,9 +133,7 @@ TEST(MesherModels, StarPrismRefinesAtThreePercentWithoutStalling)
   // 1439 vertices and 400 elements left: nearly flat cells on its flat faces got
   // floating-point circumcenters far from their true ones, so crease points computed
   // from their Voronoi faces lay near other vertices and every Steiner point was refused.
-  SurfaceInput input = readSurfaceFile(std::string(ISOTET_DATA_DIR) + "/star.off");
-  input.sharpEdges = detectSharpEdges(input.points, input.faces, 60);
-  const InputComplex complex = InputComplex::build(input);
+  const InputComplex complex = InputComplex::build(sharedModel("star"));
   Criteria criteria;
   criteria.maxEdgeLength = 0.03 * complex.bounds().diagonal();
   criteria.approximationError = 0.002 * complex.bounds().diagonal();
