@@ -548,7 +548,7 @@ void lowerDistancesAfterMove(VertexInfo& info, VertexKind kind, double moved)
 } // namespace
 
 bool RestrictedDelaunay::relocate(VertexHandle v, const Point& p, VertexKind kind, int index,
-                                  std::vector<CellHandle>& fresh)
+                                  std::vector<CellHandle>& fresh, bool* inPlace)
 {
   if (!std::isfinite(p.x() + p.y() + p.z()))
     return false;
@@ -560,9 +560,13 @@ bool RestrictedDelaunay::relocate(VertexHandle v, const Point& p, VertexKind kin
     v->set_point(p);
     ++InPlaceMoves;
     fresh.insert(fresh.end(), star.begin(), star.end());
+    if (inPlace)
+      *inPlace = true;
   }
   else
   {
+    if (inPlace)
+      *inPlace = false;
     const VertexHandle w = Tr.move_if_no_collision_and_give_new_cells(v, p, std::back_inserter(fresh));
     if (w != v)
     {
@@ -611,16 +615,6 @@ std::vector<CellHandle> RestrictedDelaunay::cellsDestroyedByMove(VertexHandle v,
   return region;
 }
 
-namespace {
-/// A cell's vertices as a key that does not depend on their order in the cell.
-std::array<const void*, 4> vertexSetOf(CellHandle c)
-{
-  std::array<const void*, 4> key{&*c->vertex(0), &*c->vertex(1), &*c->vertex(2), &*c->vertex(3)};
-  std::sort(key.begin(), key.end());
-  return key;
-}
-} // namespace
-
 bool RestrictedDelaunay::trialRelocate(VertexHandle v, const Point& p, VertexKind kind, int index,
                                        const std::vector<CellHandle>& region, std::vector<CellHandle>* touched)
 {
@@ -634,18 +628,42 @@ bool RestrictedDelaunay::trialRelocate(VertexHandle v, const Point& p, VertexKin
   trial->creaseDistance = v->info().creaseDistance;
   trial->surfaceDistance = v->info().surfaceDistance;
   trial->starRadius = v->info().starRadius;
-  trial->cells.reserve(region.size());
-  for (CellHandle c : region)
-    trial->cells.push_back({vertexSetOf(c), {c->vertex(0), c->vertex(1), c->vertex(2), c->vertex(3)}, c->info()});
-  std::sort(trial->cells.begin(), trial->cells.end(),
-            [](const SavedCell& x, const SavedCell& y) { return x.key < y.key; });
+  std::vector<CellHandle> cells = region;
+  std::sort(cells.begin(), cells.end());
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+  trial->cells.resize(cells.size());
+  for (size_t k = 0; k < cells.size(); ++k)
+  {
+    const CellHandle c = cells[k];
+    SavedCell& s = trial->cells[k];
+    s.cell = c;
+    s.info = c->info();
+    for (int i = 0; i < 4; ++i)
+    {
+      s.vertices[i] = c->vertex(i);
+      const CellHandle n = c->neighbor(i);
+      const auto at = std::lower_bound(cells.begin(), cells.end(), n);
+      if (at != cells.end() && *at == n)
+      {
+        s.inner[i] = static_cast<int>(at - cells.begin());
+        s.outerIndex[i] = -1;
+      }
+      else
+      {
+        s.inner[i] = -1;
+        s.outer[i] = n;
+        s.outerIndex[i] = n->index(c);
+      }
+    }
+  }
   Trial = std::move(trial);
   std::vector<CellHandle> fresh;
-  if (!relocate(v, p, kind, index, fresh))
+  if (!relocate(v, p, kind, index, fresh, &Trial->inPlace))
   {
     Trial.reset();
     return false;
   }
+  Trial->fresh = fresh;
   if (touched)
     *touched = std::move(fresh);
   return true;
@@ -742,25 +760,6 @@ void RestrictedDelaunay::undoTrialMove()
     throw std::logic_error("RestrictedDelaunay::undoTrialMove without a trial move");
   const std::unique_ptr<TrialState> trial = std::move(Trial);
   const VertexHandle v = trial->vertex;
-  std::vector<CellHandle> fresh;
-  if (!relocate(v, trial->from, trial->kind, trial->index, fresh))
-    throw std::logic_error("RestrictedDelaunay::undoTrialMove: the old position is taken");
-  // Moving back rebuilds the triangulation the trial replaced (it is unique for the
-  // points): each cell takes back the records it had, at no oracle query. Should a tie
-  // make CGAL choose other cells, they are recomputed instead.
-  std::vector<const SavedCell*> saved(fresh.size(), nullptr);
-  for (size_t k = 0; k < fresh.size(); ++k)
-  {
-    const auto key = vertexSetOf(fresh[k]);
-    const auto it = std::lower_bound(trial->cells.begin(), trial->cells.end(), key,
-                                     [](const SavedCell& x, const auto& y) { return x.key < y; });
-    if (it == trial->cells.end() || it->key != key)
-    {
-      recompute(fresh); // the edges the trial changed are brought up to date there too
-      return;
-    }
-    saved[k] = &*it;
-  }
   // Newest change first, each back to the record before it (none: not restricted). The
   // trial is no longer current, so these are not journaled.
   for (auto e = trial->edges.rbegin(); e != trial->edges.rend(); ++e)
@@ -769,26 +768,70 @@ void RestrictedDelaunay::undoTrialMove()
     if (e->second)
       keepEdge(e->first, *e->second);
   }
+  v->set_point(trial->from);
+  v->info().kind = trial->kind;
+  v->info().index = trial->index;
   v->info().creaseDistance = trial->creaseDistance;
   v->info().surfaceDistance = trial->surfaceDistance;
   v->info().starRadius = trial->starRadius;
-  for (size_t k = 0; k < fresh.size(); ++k)
+  restoreTrialCells(*trial);
+}
+
+void RestrictedDelaunay::restoreTrialCells(const TrialState& trial)
+{
+  // The triangulation before the move is the Delaunay triangulation of the points as
+  // they are again, so putting its cells back is exact; moving the vertex back through
+  // CGAL (an insertion, then a removal that triangulates the hole anew) cost a third of
+  // the sliver perturbation's time.
+  const std::vector<SavedCell>& saved = trial.cells;
+  std::vector<CellHandle> cells(saved.size());
+  if (trial.inPlace)
   {
-    const CellHandle c = fresh[k];
-    const SavedCell& s = *saved[k];
-    std::array<FacetRecord, 4> facets;
-    for (int i = 0; i < 4; ++i)
-      facets[i] = s.info.facets[std::find(s.vertices.begin(), s.vertices.end(), c->vertex(i)) - s.vertices.begin()];
-    // The circumcenter too, as the records were computed from it (CGAL's computation
-    // depends on the order of the cell's vertices in its last bits, and the new cell
-    // may list them otherwise).
-    c->info() = s.info;
-    c->info().facets = facets;
+    for (size_t k = 0; k < saved.size(); ++k)
+      cells[k] = saved[k].cell;
+  }
+  else
+  {
+    std::vector<CellHandle> fresh = trial.fresh;
+    std::sort(fresh.begin(), fresh.end());
+    // Each saved cell's outside neighbour now faces a new cell: otherwise the region
+    // was not what the move destroyed, and rebuilding it would corrupt the triangulation.
+    for (const SavedCell& s : saved)
+      for (int i = 0; i < 4; ++i)
+        if (s.inner[i] < 0 && !std::binary_search(fresh.begin(), fresh.end(), s.outer[i]->neighbor(s.outerIndex[i])))
+          throw std::logic_error("RestrictedDelaunay::undoTrialMove: the trial's region is not the cells it destroyed");
+    auto& tds = Tr.tds();
+    for (CellHandle c : fresh)
+      tds.delete_cell(c);
+    // In the saved (handle, that is creation) order, so new stamps keep their order.
+    for (size_t k = 0; k < saved.size(); ++k)
+    {
+      const auto& w = saved[k].vertices;
+      cells[k] = tds.create_cell(w[0], w[1], w[2], w[3]);
+    }
+    for (size_t k = 0; k < saved.size(); ++k)
+      for (int i = 0; i < 4; ++i)
+      {
+        const SavedCell& s = saved[k];
+        if (s.inner[i] >= 0)
+          cells[k]->set_neighbor(i, cells[s.inner[i]]);
+        else
+        {
+          cells[k]->set_neighbor(i, s.outer[i]);
+          s.outer[i]->set_neighbor(s.outerIndex[i], cells[k]);
+        }
+        s.vertices[i]->set_cell(cells[k]);
+      }
+  }
+  for (size_t k = 0; k < saved.size(); ++k)
+  {
+    const CellHandle c = cells[k];
+    c->info() = saved[k].info;
     // A neighbour outside the region holds the same facet: the trial overwrote its copy.
     for (int i = 0; i < 4; ++i)
     {
       const CellHandle n = c->neighbor(i);
-      n->info().facets[n->index(c)] = facets[i];
+      n->info().facets[n->index(c)] = saved[k].info.facets[i];
     }
   }
 }

@@ -68,13 +68,12 @@ public:
                   std::vector<CellHandle>* touched = nullptr);
   /// Every cell a move of v to p destroys or rewrites, in address order.
   std::vector<CellHandle> cellsDestroyedByMove(VertexHandle v, const Point& p) const;
-  /// A move to try: as moveVertex, keeping what it overwrites so
-  /// that undoTrialMove() can put the vertex back and restore the records as they were,
-  /// without an oracle query. (Recomputing them, as a move back did before, gives the
-  /// same records up to rounding: CGAL's circumcenter depends on the order of a cell's
-  /// vertices in its last bits.) `region` must hold every cell the move destroys
-  /// (cellsDestroyedByMove); the next trial, moveVertex or update() may follow only
-  /// after undoTrialMove() or keepTrialMove().
+  /// A move to try: as moveVertex, keeping what it overwrites so that undoTrialMove()
+  /// can put the vertex, the cells and their records back as they were, without a
+  /// predicate or an oracle query. `region` must be the cells the move destroys
+  /// (cellsDestroyedByMove(v, p)), no more and no fewer: the undo rebuilds exactly
+  /// those. The next trial, moveVertex or update() may follow only after
+  /// undoTrialMove() or keepTrialMove().
   bool trialMove(VertexHandle v, const Point& p, VertexKind kind, int index, const std::vector<CellHandle>& region,
                  std::vector<CellHandle>* touched);
   /// The first half of trialMove: the vertex is moved and `touched` receives the new
@@ -169,7 +168,14 @@ private:
   bool claimFacet(CellHandle c, int i);
   /// The triangulation side of a move: appends the cells it created (or the star, set
   /// in place) to `fresh`, marked invalid; false (nothing changed) if refused.
-  bool relocate(VertexHandle v, const Point& p, VertexKind kind, int index, std::vector<CellHandle>& fresh);
+  /// `inPlace`, if given, tells whether the point was set in place.
+  bool relocate(VertexHandle v, const Point& p, VertexKind kind, int index, std::vector<CellHandle>& fresh,
+                bool* inPlace = nullptr);
+  /// Puts the cells of a trial back as they were saved: in place, the records; after a
+  /// re-triangulation, the cells themselves, rebuilt from their saved vertices and
+  /// neighbours in place of the new ones (no predicate, no oracle query).
+  struct TrialState;
+  void restoreTrialCells(const TrialState& trial);
   void computeCell(CellHandle c);
   /// A radius around the cell's circumcenter that no surface point is inside (0 if none known).
   double surfaceFreeRadius(CellHandle c) const;
@@ -196,13 +202,17 @@ private:
   size_t NotedInsertions = 0;        ///< insertions among them
   size_t KnownVertices = 0;          ///< vertex count at the last update(); 0: never updated
   WorkerPool Pool;                   ///< one thread until setThreads
-  /// A trial move's undo information: the records of the cells it destroyed, keyed by
-  /// vertex set, and the crease edges its update changed, oldest first (no value: the
-  /// edge was not restricted).
+  /// A trial move's undo information: the cells it destroys (or, set in place, rewrites)
+  /// as they were, with their vertices in order, their neighbours and their records; the
+  /// cells it created; and the crease edges its update changed, oldest first (no value:
+  /// the edge was not restricted).
   struct SavedCell
   {
-    std::array<const void*, 4> key;
+    CellHandle cell; ///< its handle before the move (dead after a re-triangulation)
     std::array<VertexHandle, 4> vertices;
+    std::array<int, 4> inner;        ///< neighbour i as an index into the saved cells, or -1:
+    std::array<CellHandle, 4> outer; ///< then a cell outside the region, which no move touches,
+    std::array<int, 4> outerIndex;   ///< and this cell's index in it
     CellInfo info;
   };
   struct TrialState
@@ -212,7 +222,9 @@ private:
     VertexKind kind;
     int index;
     double creaseDistance, surfaceDistance, starRadius;
-    std::vector<SavedCell> cells;
+    std::vector<SavedCell> cells; ///< in handle order
+    bool inPlace = false;         ///< the point was set in place: the saved handles live on
+    std::vector<CellHandle> fresh; ///< the cells the move created (or rewrote)
     std::vector<std::pair<EdgeKey, std::optional<EdgeRecord>>> edges;
     bool facetsAroundComputed = false; ///< computeTrialFacetsAround ran: cells done, epoch open
   };

@@ -238,13 +238,79 @@ TEST(TrialMoves, AnUndoneTrialLeavesEveryRecordAsItWas)
   const long inPlaceBefore = m.rdt.inPlaceMoves();
   const int tried = tryAndUndo(m, someMoves(m, 150, 3), TrialStage::Complete);
   EXPECT_GT(tried, 100);
-  // Both kinds of move were undone: set in place, and re-triangulated (each trial and
-  // each undo counts once when in place).
+  // Both kinds of move were undone: set in place, and re-triangulated (a trial counts
+  // once when in place; an undo puts the cells back and does not count).
   const long inPlace = m.rdt.inPlaceMoves() - inPlaceBefore;
   EXPECT_GT(inPlace, 0);
-  EXPECT_LT(inPlace, 2 * tried);
+  EXPECT_LT(inPlace, tried);
   EXPECT_TRUE(snapshot(m) == before);
   EXPECT_EQ(compareWithFreshComputation(m).total(), 0);
+}
+
+/// Each cell as its vertex ids in the cell's own order, turned to start at the smallest
+/// id with the orientation kept (an even permutation), and its neighbours' vertex sets.
+std::map<std::array<int, 4>, std::set<std::array<int, 4>>> cellsWithNeighbours(const InternalMesh& m)
+{
+  auto ids = [](CellHandle c) {
+    std::array<int, 4> id{};
+    for (int i = 0; i < 4; ++i)
+      id[i] = c->vertex(i)->info().id;
+    return id;
+  };
+  auto oriented = [](std::array<int, 4> id) {
+    // Rotations that keep the orientation: (0 1 2 3) -> (1 2 0 3) -> ... bring the least first.
+    static constexpr int Even[12][4] = {{0, 1, 2, 3}, {0, 2, 3, 1}, {0, 3, 1, 2}, {1, 0, 3, 2}, {1, 2, 0, 3}, {1, 3, 2, 0},
+                                        {2, 0, 1, 3}, {2, 1, 3, 0}, {2, 3, 0, 1}, {3, 0, 2, 1}, {3, 1, 0, 2}, {3, 2, 1, 0}};
+    std::array<int, 4> best{};
+    bool first = true;
+    for (const auto& e : Even)
+    {
+      const std::array<int, 4> r{id[e[0]], id[e[1]], id[e[2]], id[e[3]]};
+      if (first || r < best)
+        best = r;
+      first = false;
+    }
+    return best;
+  };
+  auto sorted = [&](CellHandle c) {
+    std::array<int, 4> id = ids(c);
+    std::sort(id.begin(), id.end());
+    return id;
+  };
+  std::map<std::array<int, 4>, std::set<std::array<int, 4>>> cells;
+  for (auto c = m.tr.all_cells_begin(); c != m.tr.all_cells_end(); ++c)
+  {
+    std::set<std::array<int, 4>>& around = cells[oriented(ids(c))];
+    for (int i = 0; i < 4; ++i)
+      around.insert(sorted(c->neighbor(i)));
+  }
+  return cells;
+}
+
+TEST(TrialMoves, AnUndoneTrialPutsBackTheCellsItReplaced)
+{
+  // An undo rebuilds the destroyed cells from their saved vertices and neighbours, with
+  // no predicate: the triangulation after it must be the one before, cell for cell,
+  // orientation and adjacency included, and valid for CGAL (which checks the links both
+  // ways and the Delaunay property).
+  InternalMesh m(shapes::cylinder(0.5, 2.0, 32, 8), 300, 0.3, 1, cylinderCriteria());
+  const PscMembership membership(m.complex);
+  refineInBatches(m, membership, 6, 1);
+  const auto before = cellsWithNeighbours(m);
+  std::map<int, Point> points;
+  for (auto v = m.tr.finite_vertices_begin(); v != m.tr.finite_vertices_end(); ++v)
+    points[v->info().id] = v->point();
+  const long inPlaceBefore = m.rdt.inPlaceMoves();
+  const int tried = tryAndUndo(m, someMoves(m, 150, 17), TrialStage::Relocated);
+  EXPECT_GT(tried - (m.rdt.inPlaceMoves() - inPlaceBefore), 50) << "re-triangulating trials";
+  EXPECT_TRUE(m.tr.is_valid());
+  EXPECT_EQ(m.tr.number_of_cells(), before.size());
+  EXPECT_TRUE(cellsWithNeighbours(m) == before);
+  for (auto v = m.tr.finite_vertices_begin(); v != m.tr.finite_vertices_end(); ++v)
+  {
+    EXPECT_EQ(points[v->info().id], v->point());
+    EXPECT_TRUE(v->cell()->has_vertex(v));
+  }
 }
 
 TEST(TrialMoves, AKeptTrialIsUpToDateAndTheSnapshotSeesIt)
