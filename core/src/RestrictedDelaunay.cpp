@@ -598,7 +598,8 @@ bool RestrictedDelaunay::moveVertex(VertexHandle v, const Point& p, VertexKind k
   return true;
 }
 
-std::vector<CellHandle> RestrictedDelaunay::cellsDestroyedByMove(VertexHandle v, const Point& p) const
+std::vector<CellHandle> RestrictedDelaunay::cellsDestroyedByMove(VertexHandle v, const Point& p,
+                                                                 std::vector<Facet>* boundary) const
 {
   // v's star and the cells whose circumsphere holds the new point (CGAL inserts it,
   // then removes v); the new cells fill the same region. An in-place move keeps the
@@ -609,7 +610,12 @@ std::vector<CellHandle> RestrictedDelaunay::cellsDestroyedByMove(VertexHandle v,
   int li, lj;
   const CellHandle start = Tr.locate(p, lt, li, lj, v->cell());
   if (lt != Delaunay::VERTEX)
-    Tr.find_conflicts(p, start, CGAL::Emptyset_iterator(), std::back_inserter(region));
+  {
+    if (boundary)
+      Tr.find_conflicts(p, start, std::back_inserter(*boundary), std::back_inserter(region));
+    else
+      Tr.find_conflicts(p, start, CGAL::Emptyset_iterator(), std::back_inserter(region));
+  }
   std::sort(region.begin(), region.end());
   region.erase(std::unique(region.begin(), region.end()), region.end());
   return region;
@@ -722,36 +728,85 @@ bool RestrictedDelaunay::claimFacet(CellHandle c, int i)
   return true;
 }
 
+namespace {
+/// The cell's vertices and points in the order of the vertex ids: computations on them
+/// give the same bits whatever order a cell lists its vertices in.
+void sortById(std::array<VertexHandle, 4>& vertices, std::array<Point, 4>& points)
+{
+  std::array<int, 4> order{0, 1, 2, 3};
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return vertices[a]->info().id < vertices[b]->info().id; });
+  const auto v = vertices;
+  const auto p = points;
+  for (int k = 0; k < 4; ++k)
+  {
+    vertices[k] = v[order[k]];
+    points[k] = p[order[k]];
+  }
+}
+} // namespace
+
+template <class KnownNear>
+int RestrictedDelaunay::subdomainByFreeBalls(VertexHandle moved, std::array<VertexHandle, 4> vertices,
+                                             std::array<Point, 4> points, KnownNear&& knownNear) const
+{
+  // A move's new cells are judged before and after it is made, listed in different
+  // orders: in id order the circumcenter is the same to the last bit.
+  sortById(vertices, points);
+  const Vec3 center = toVec(robustCircumcenter(points[0], points[1], points[2], points[3]));
+  const double radius = distance(center, toVec(points[0]));
+  // An interior vertex u at distance d(u) from the surface: a circumcenter nearer to u
+  // than that lies on u's side of the surface. A cell of u from before the move whose
+  // circumcenter is as near tells which side (sub-domain) that is.
+  const double margin = 1 - 1e-9;
+  for (int i = 0; i < 4; ++i)
+  {
+    const VertexHandle u = vertices[i];
+    if (u == moved || u->info().kind != VertexKind::Interior)
+      continue;
+    const double freeRadius = margin * surfaceDistance(u);
+    if (!(radius < freeRadius))
+      continue;
+    const int known = knownNear(u, freeRadius);
+    if (known != UnknownSubdomain)
+      return known;
+  }
+  // Otherwise the oracle's inside test, as resolveSubdomains would cast for a cell with
+  // no decided neighbour.
+  return Oracle.subdomainAt(center);
+}
+
 int RestrictedDelaunay::trialSubdomain(CellHandle fresh) const
 {
   if (!Trial)
     throw std::logic_error("RestrictedDelaunay::trialSubdomain without a trial move");
   if (Tr.is_infinite(fresh))
     return 0;
-  const Vec3 center = toVec(robustCircumcenter(fresh->vertex(0)->point(), fresh->vertex(1)->point(),
-                                               fresh->vertex(2)->point(), fresh->vertex(3)->point()));
-  const double radius = distance(center, toVec(fresh->vertex(0)->point()));
-  // An interior vertex u at distance d(u) from the surface: a circumcenter nearer to u
-  // than that lies on u's side of the surface. A saved cell of u whose circumcenter is
-  // as near tells which side (sub-domain) that is.
-  const double margin = 1 - 1e-9;
-  for (int i = 0; i < 4; ++i)
-  {
-    const VertexHandle u = fresh->vertex(i);
-    if (u == Trial->vertex || u->info().kind != VertexKind::Interior)
-      continue;
-    const double freeRadius = margin * surfaceDistance(u);
-    if (!(radius < freeRadius))
-      continue;
+  const std::array<VertexHandle, 4> vertices{fresh->vertex(0), fresh->vertex(1), fresh->vertex(2), fresh->vertex(3)};
+  const std::array<Point, 4> points{vertices[0]->point(), vertices[1]->point(), vertices[2]->point(),
+                                    vertices[3]->point()};
+  return subdomainByFreeBalls(Trial->vertex, vertices, points, [&](VertexHandle u, double freeRadius) {
     const Vec3 at = toVec(u->point());
     for (const SavedCell& s : Trial->cells)
       if (std::find(s.vertices.begin(), s.vertices.end(), u) != s.vertices.end() &&
           s.info.subdomain != UnknownSubdomain && distance(toVec(s.info.circumcenter), at) < freeRadius)
         return s.info.subdomain;
-  }
-  // Otherwise the oracle's inside test, as resolveSubdomains would cast for a cell with
-  // no decided neighbour.
-  return Oracle.subdomainAt(center);
+    return UnknownSubdomain;
+  });
+}
+
+int RestrictedDelaunay::subdomainAfterMove(VertexHandle moved, const std::array<VertexHandle, 4>& vertices,
+                                           const std::array<Point, 4>& points,
+                                           const std::vector<CellHandle>& region) const
+{
+  return subdomainByFreeBalls(moved, vertices, points, [&](VertexHandle u, double freeRadius) {
+    const Vec3 at = toVec(u->point());
+    for (CellHandle c : region)
+      if (c->has_vertex(u) && c->info().subdomain != UnknownSubdomain &&
+          distance(toVec(c->info().circumcenter), at) < freeRadius)
+        return c->info().subdomain;
+    return UnknownSubdomain;
+  });
 }
 
 void RestrictedDelaunay::undoTrialMove()

@@ -67,7 +67,11 @@ public:
   bool moveVertex(VertexHandle v, const Point& p, VertexKind kind, int index,
                   std::vector<CellHandle>* touched = nullptr);
   /// Every cell a move of v to p destroys or rewrites, in address order.
-  std::vector<CellHandle> cellsDestroyedByMove(VertexHandle v, const Point& p) const;
+  /// With `boundary`, also the facets (c, i) bounding the cells in conflict with p, c in
+  /// conflict: moving v makes the cell of c with vertex i replaced by v at p for each
+  /// one without v (removing v's old position touches only cells through v).
+  std::vector<CellHandle> cellsDestroyedByMove(VertexHandle v, const Point& p,
+                                               std::vector<Facet>* boundary = nullptr) const;
   /// A move to try: as moveVertex, keeping what it overwrites so that undoTrialMove()
   /// can put the vertex, the cells and their records back as they were, without a
   /// predicate or an oracle query. `region` must be the cells the move destroys
@@ -99,6 +103,11 @@ public:
   /// surface-free ball of one of its interior vertices where that decides it (no query),
   /// else from the oracle's inside test.
   int trialSubdomain(CellHandle fresh) const;
+  /// The same for a cell that moving `moved` would create, before the move: its
+  /// vertices and points (in any order: both compute in the order of the ids), and the cells the move destroys (`region`, as
+  /// cellsDestroyedByMove gives them, records intact).
+  int subdomainAfterMove(VertexHandle moved, const std::array<VertexHandle, 4>& vertices,
+                         const std::array<Point, 4>& points, const std::vector<CellHandle>& region) const;
   /// Takes the last trial move back.
   void undoTrialMove();
   /// Keeps the last trial move.
@@ -182,6 +191,11 @@ private:
   void computeFacet(CellHandle c, int i);
   void resolveSubdomains(const std::vector<CellHandle>& fresh);
   void restrictSeparatingFacets(const std::vector<CellHandle>& fresh);
+  /// trialSubdomain's rule, with `knownNear(u, radius)` giving the sub-domain of a cell
+  /// of u (as it was before the move) whose circumcenter is nearer to u than radius.
+  template <class KnownNear>
+  int subdomainByFreeBalls(VertexHandle moved, std::array<VertexHandle, 4> vertices, std::array<Point, 4> points,
+                           KnownNear&& knownNear) const;
   /// Raises each vertex's starRadius to the fresh cells' circumradii.
   void raiseStarRadii(const std::vector<CellHandle>& fresh);
   /// The edge's dual face surely misses every crease, by its endpoints' star radii.

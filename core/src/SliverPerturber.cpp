@@ -60,6 +60,19 @@ Vec3 unit(const Vec3& v)
   return n > 0 ? (1.0 / n) * v : Vec3{0, 0, 0};
 }
 
+/// Smallest dihedral angle of a tet given by vertices and points, computed in the order
+/// of the vertex ids: the same bits for a cell predicted before a move and made by it.
+double minDihedralById(std::array<VertexHandle, 4> vertices, std::array<Vec3, 4> points)
+{
+  std::array<int, 4> order{0, 1, 2, 3};
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return vertices[a]->info().id < vertices[b]->info().id; });
+  std::array<Vec3, 4> sorted;
+  for (int k = 0; k < 4; ++k)
+    sorted[k] = points[order[k]];
+  return minDihedralOf(sorted);
+}
+
 bool isMember(const std::vector<CellHandle>& sorted, CellHandle c)
 {
   return std::binary_search(sorted.begin(), sorted.end(), c);
@@ -207,8 +220,47 @@ bool SliverPerturber::relocatedRejects(const std::vector<CellHandle>& fresh, con
   {
     if (Rdt.triangulation().is_infinite(c) || hasFarCorner(c))
       continue;
-    const double angle = minDihedral(c);
+    const double angle =
+      minDihedralById({c->vertex(0), c->vertex(1), c->vertex(2), c->vertex(3)}, cellPointsWith(c));
     if (angle < matters && Rdt.trialSubdomain(c) > 0)
+      after.add(angle, Settings.sliverBound);
+  }
+  return !after.improvesOn(before);
+}
+
+bool SliverPerturber::sureCellsReject(VertexHandle v, const Point& to, const std::vector<Facet>& boundary,
+                                      const std::vector<CellHandle>& region, const Quality& before) const
+{
+  // The cells the move surely creates are among those relocatedRejects judges, which
+  // computes in vertex-id order as this does: the same angles and sub-domains. When
+  // they alone are no better than `before`, all of them are not either (more cells
+  // only add slivers or lower the worst angle), and the move is refused without making
+  // it and taking it back, two re-triangulations.
+  const Delaunay& tr = Rdt.triangulation();
+  const double matters = std::max(Settings.sliverBound, before.worst + WorstAngleGain);
+  Quality after;
+  for (const Facet& f : boundary)
+  {
+    const CellHandle c = f.first;
+    std::array<VertexHandle, 4> vertices;
+    std::array<Point, 4> points;
+    bool made = true;
+    for (int j = 0; j < 4 && made; ++j)
+    {
+      vertices[j] = j == f.second ? v : c->vertex(j);
+      // A cell through v's old position goes when v leaves it; one with a far corner
+      // or the infinite vertex is no mesh tet.
+      made = (j == f.second || vertices[j] != v) && !tr.is_infinite(vertices[j]) &&
+             vertices[j]->info().kind != VertexKind::Far;
+      points[j] = j == f.second ? to : vertices[j]->point();
+    }
+    if (!made)
+      continue;
+    std::array<Vec3, 4> p;
+    for (int j = 0; j < 4; ++j)
+      p[j] = toVec(points[j]);
+    const double angle = minDihedralById(vertices, p);
+    if (angle < matters && Rdt.subdomainAfterMove(v, vertices, points, region) > 0)
       after.add(angle, Settings.sliverBound);
   }
   return !after.improvesOn(before);
@@ -224,7 +276,8 @@ bool SliverPerturber::tryMove(VertexHandle v, const VertexSupport& support, cons
   if (to.point == from)
     return false;
 
-  const std::vector<CellHandle> region = Rdt.cellsDestroyedByMove(v, to.point);
+  std::vector<Facet> boundary;
+  const std::vector<CellHandle> region = Rdt.cellsDestroyedByMove(v, to.point, &boundary);
   const Quality before = quality(region);
   {
     std::vector<CellHandle> star;
@@ -232,6 +285,8 @@ bool SliverPerturber::tryMove(VertexHandle v, const VertexSupport& support, cons
     if (previewRejects(v, toVec(to.point), quality(star)))
       return false;
   }
+  if (sureCellsReject(v, to.point, boundary, region, before))
+    return false;
   const RestrictedState stateBefore = restrictedState(region);
 
   std::vector<CellHandle> touched;

@@ -80,6 +80,10 @@ private:
   /// After a trial's relocation, before its records: true when the move is no better
   /// than `before` (the test tryMove makes again on the records).
   bool relocatedRejects(const std::vector<CellHandle>& fresh, const Quality& before) const;
+  /// Before a trial, from the facets bounding the cells in conflict with `to`: true
+  /// when the cells the move surely creates already make relocatedRejects refuse it.
+  bool sureCellsReject(VertexHandle v, const Point& to, const std::vector<Facet>& boundary,
+                       const std::vector<CellHandle>& region, const Quality& before) const;
   Quality quality(const std::vector<CellHandle>& cells) const;
   RestrictedState restrictedState(const std::vector<CellHandle>& cells) const;
   bool meetsCriteria(const std::vector<CellHandle>& cells) const;

@@ -373,6 +373,70 @@ TEST(TrialMoves, TheSubdomainOfARelocatedTrialsCellIsTheOneItsRecordsGet)
   EXPECT_EQ(compareWithFreshComputation(m).total(), 0);
 }
 
+TEST(TrialMoves, TheCellsAMoveSurelyCreatesAreAmongItsNewCellsWithTheirSubdomains)
+{
+  // The perturbation refuses a move before making it from the cells it surely creates:
+  // one per facet bounding the conflict region of the new point and not through the
+  // vertex, the facet with the moved vertex. Each must be a new cell of the move, and
+  // get the sub-domain predicted before the move, the one its records then get.
+  InternalMesh m(shapes::nestedSpheres(0.5, false), 300, 0.25, 3);
+  const PscMembership membership(m.complex);
+  refineInBatches(m, membership, 6, 1);
+  int predictedCells = 0, missing = 0, disagreements = 0;
+  std::set<int> subdomains;
+  int inPlace = 0;
+  for (const auto& [v, p] : someMoves(m, 150, 17))
+  {
+    // A move that keeps the star's cells rewrites them in place, in their own order.
+    if (m.rdt.starStaysDelaunay(v, p))
+    {
+      ++inPlace;
+      continue;
+    }
+    std::vector<Facet> boundary;
+    const std::vector<CellHandle> region = m.rdt.cellsDestroyedByMove(v, p, &boundary);
+    std::vector<std::pair<std::array<VertexHandle, 4>, int>> predicted;
+    for (const Facet& f : boundary)
+    {
+      std::array<VertexHandle, 4> vertices;
+      std::array<Point, 4> points;
+      bool made = true;
+      for (int j = 0; j < 4; ++j)
+      {
+        vertices[j] = j == f.second ? v : f.first->vertex(j);
+        made = made && (j == f.second || vertices[j] != v) && !m.tr.is_infinite(vertices[j]);
+        points[j] = j == f.second ? p : vertices[j]->point();
+      }
+      if (made)
+        predicted.push_back({vertices, m.rdt.subdomainAfterMove(v, vertices, points, region)});
+    }
+    std::vector<CellHandle> fresh;
+    if (!m.rdt.trialRelocate(v, p, v->info().kind, v->info().index, region, &fresh))
+      continue;
+    m.rdt.completeTrialMove(fresh);
+    for (const auto& [vertices, subdomain] : predicted)
+    {
+      ++predictedCells;
+      const auto it = std::find_if(fresh.begin(), fresh.end(), [&](CellHandle c) {
+        const std::array<VertexHandle, 4> made{c->vertex(0), c->vertex(1), c->vertex(2), c->vertex(3)};
+        return std::is_permutation(vertices.begin(), vertices.end(), made.begin());
+      });
+      if (it == fresh.end())
+        ++missing;
+      else if ((*it)->info().subdomain != subdomain || m.rdt.trialSubdomain(*it) != subdomain)
+        ++disagreements;
+      subdomains.insert(subdomain);
+    }
+    m.rdt.keepTrialMove();
+  }
+  EXPECT_GT(predictedCells, 1000);
+  EXPECT_GT(inPlace, 0);
+  EXPECT_GE(subdomains.size(), 3u) << "outside and two sub-domains";
+  EXPECT_EQ(missing, 0);
+  EXPECT_EQ(disagreements, 0);
+  EXPECT_EQ(compareWithFreshComputation(m).total(), 0);
+}
+
 TEST(TrialMoves, AStagedTrialsFacetsAroundItsVertexAreTheOnesItsRecordsGet)
 {
   // The optimizer judges a boundary move on the facets through its vertex before the
