@@ -98,6 +98,7 @@ struct SurfaceOracle::Trees
   std::vector<SegmentTree> creases;
   std::vector<ComponentSide> components;
   double tolerance = 0; // distance below which two hits are the same point
+  double boxMargin = 0; // growth of boxes in the fast conservative box tests of linear queries
 };
 
 SurfaceOracle::SurfaceOracle(const InputComplex& complex)
@@ -107,6 +108,7 @@ SurfaceOracle::SurfaceOracle(const InputComplex& complex)
   const auto& pts = complex.points();
   const auto& tris = complex.triangles();
   T->tolerance = 1e-12 * std::max(complex.bounds().diagonal(), std::numeric_limits<double>::min());
+  T->boxMargin = 1e-9 * std::max(complex.bounds().diagonal(), std::numeric_limits<double>::min());
   T->patches.resize(complex.patchCount());
   for (size_t f = 0; f < tris.size(); ++f)
   {
@@ -162,18 +164,96 @@ SurfaceOracle::SurfaceOracle(const InputComplex& complex)
 SurfaceOracle::~SurfaceOracle() = default;
 
 namespace {
-/// Every hit of a linear query (segment or ray) starting at `origin` along `direction`,
-/// parameterised so that point = origin + t direction, sorted and without repeats.
+/// Whether the points origin + t direction, t in [0, tEnd], meet the box grown by
+/// `margin` on every side: the slab test in plain floating point. The margin (far above
+/// the rounding of t on the scale of the model) makes it conservative: it never misses
+/// a box the exact test hits; a NaN never rejects.
+bool linearQueryMayMeetBox(const Vec3& origin, const Vec3& direction, double tEnd, const CGAL::Bbox_3& box,
+                           double margin)
+{
+  double t0 = 0, t1 = tEnd;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const double lo = box.min(axis) - margin, hi = box.max(axis) + margin;
+    const double a = origin[axis], d = direction[axis];
+    if (d == 0)
+    {
+      if (a < lo || a > hi)
+        return false;
+      continue;
+    }
+    double tNear = (lo - a) / d, tFar = (hi - a) / d;
+    if (tNear > tFar)
+      std::swap(tNear, tFar);
+    if (tNear > t0)
+      t0 = tNear;
+    if (tFar < t1)
+      t1 = tFar;
+    if (t0 > t1)
+      return false;
+  }
+  return true;
+}
+
+/// CGAL's listing of all intersections (Listing_intersection_traits, the same traversal
+/// in the same order, the same exact intersection per triangle), with the box tests of
+/// the descent and a box test before each triangle made by linearQueryMayMeetBox. Being
+/// conservative, they only let through boxes and triangles whose exact test then fails,
+/// so the hits are CGAL's, in CGAL's order. The gain is the test before each triangle:
+/// most queries (84% on the elephant) meet no triangle, and a box test is cheaper than
+/// the exact segment-triangle intersection CGAL computes for each leaf it reaches.
+template <class Tree, class Query, class Out>
+class FastBoxListingTraits
+{
+public:
+  FastBoxListingTraits(const Tree& tree, const Vec3& origin, const Vec3& direction, double tEnd, double margin,
+                       Out out)
+    : Traits(tree.traits())
+    , Origin(origin)
+    , Direction(direction)
+    , TEnd(tEnd)
+    , Margin(margin)
+    , Output(out)
+  {
+  }
+  constexpr bool go_further() const { return true; }
+  void intersection(const Query& query, const typename Tree::Primitive& primitive)
+  {
+    const Triangle& t = primitive.datum();
+    if (!linearQueryMayMeetBox(Origin, Direction, TEnd, t.bbox(), Margin))
+      return;
+    if (auto hit = Traits.intersection_object()(query, primitive))
+      *Output++ = *hit;
+  }
+  template <class Node>
+  bool do_intersect(const Query&, const Node& node) const
+  {
+    return linearQueryMayMeetBox(Origin, Direction, TEnd, node.bbox(), Margin);
+  }
+
+private:
+  const typename Tree::AABB_traits& Traits;
+  Vec3 Origin, Direction;
+  double TEnd, Margin;
+  Out Output;
+};
+
+/// Every hit of a linear query (segment or ray) starting at `origin` along `direction`
+/// up to parameter `tEnd` (1 for the segment, infinity for the ray), parameterised so
+/// that point = origin + t direction, sorted and without repeats.
 template <class Query>
 std::vector<SurfaceHit> linearHits(const TriangleTree& surface, const std::vector<int>& trianglePatches,
-                                   const Query& query, const Vec3& origin, const Vec3& direction,
-                                   double tolerance)
+                                   const Query& query, const Vec3& origin, const Vec3& direction, double tEnd,
+                                   double tolerance, double boxMargin)
 {
   if (query.is_degenerate())
     return {};
   using Result = typename TriangleTree::Tree::template Intersection_and_primitive_id<Query>::Type;
   std::vector<Result> results;
-  surface.tree.all_intersections(query, std::back_inserter(results));
+  using Out = std::back_insert_iterator<std::vector<Result>>;
+  FastBoxListingTraits<TriangleTree::Tree, Query, Out> traits(surface.tree, origin, direction, tEnd, boxMargin,
+                                                              std::back_inserter(results));
+  surface.tree.traversal(query, traits);
   const double len2 = dot(direction, direction);
   std::vector<SurfaceHit> hits;
   for (const auto& r : results)
@@ -188,13 +268,15 @@ std::vector<SurfaceHit> linearHits(const TriangleTree& surface, const std::vecto
 
 std::vector<SurfaceHit> SurfaceOracle::segmentIntersections(const Vec3& a, const Vec3& b) const
 {
-  return linearHits(T->surface, Complex.trianglePatches(), Segment(toCgal(a), toCgal(b)), a, b - a, T->tolerance);
+  return linearHits(T->surface, Complex.trianglePatches(), Segment(toCgal(a), toCgal(b)), a, b - a, 1.0, T->tolerance,
+                    T->boxMargin);
 }
 
 std::vector<SurfaceHit> SurfaceOracle::rayIntersections(const Vec3& origin, const Vec3& direction) const
 {
   const Ray query(toCgal(origin), K::Vector_3(direction[0], direction[1], direction[2]));
-  return linearHits(T->surface, Complex.trianglePatches(), query, origin, direction, T->tolerance);
+  return linearHits(T->surface, Complex.trianglePatches(), query, origin, direction,
+                    std::numeric_limits<double>::infinity(), T->tolerance, T->boxMargin);
 }
 
 bool SurfaceOracle::segmentIntersectsSurface(const Vec3& a, const Vec3& b) const

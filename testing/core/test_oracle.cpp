@@ -3,9 +3,13 @@
 #include "isotet/InputComplex.h"
 #include "isotet/SurfaceOracle.h"
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/intersections.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <set>
 
 using namespace isotet;
 
@@ -28,6 +32,95 @@ TEST(Oracle, SegmentThroughSphereHitsTwiceNearRadius)
   EXPECT_TRUE(oracle.segmentIntersectsSurface({0, 0, 0}, {3, 0.2, 0}));
   EXPECT_FALSE(oracle.segmentIntersectsSurface({0, 0, 0}, {0.5, 0.2, 0}));
   EXPECT_TRUE(oracle.segmentIntersections({0, 0, 0}, {0.5, 0.2, 0}).empty());
+}
+
+namespace {
+using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+/// Every triangle of the input a linear query meets, by CGAL's exact test on each one,
+/// with a point of the intersection (the same representative point the oracle keeps).
+template <class Query>
+std::vector<std::pair<int, Vec3>> bruteForceHits(const InputComplex& c, const Query& q)
+{
+  std::vector<std::pair<int, Vec3>> hits;
+  auto pt = [&](int i) { return Epick::Point_3(c.points()[i][0], c.points()[i][1], c.points()[i][2]); };
+  for (size_t t = 0; t < c.triangles().size(); ++t)
+  {
+    const auto& tri = c.triangles()[t];
+    const Epick::Triangle_3 triangle(pt(tri[0]), pt(tri[1]), pt(tri[2]));
+    const auto crossing = CGAL::intersection(triangle, q);
+    if (!crossing)
+      continue;
+    Epick::Point_3 p;
+    if (const auto* point = boost::get<Epick::Point_3>(&*crossing))
+      p = *point;
+    else if (const auto* segment = boost::get<Epick::Segment_3>(&*crossing))
+      p = segment->source();
+    hits.push_back({static_cast<int>(t), {p.x(), p.y(), p.z()}});
+  }
+  return hits;
+}
+
+/// The oracle's hits are brute force's: each on a triangle the query meets, and each
+/// triangle met represented by a hit at its point (hits at one place are merged).
+void expectSameHits(const std::vector<SurfaceHit>& oracle, const std::vector<std::pair<int, Vec3>>& brute,
+                    int& hitsSeen)
+{
+  std::set<int> met;
+  for (const auto& [t, p] : brute)
+    met.insert(t);
+  for (const SurfaceHit& h : oracle)
+    EXPECT_TRUE(met.count(h.triangle)) << "a hit on triangle " << h.triangle << ", which the query misses";
+  for (const auto& [t, p] : brute)
+  {
+    bool represented = false;
+    for (const SurfaceHit& h : oracle)
+      represented = represented || distance(h.point, p) < 1e-9;
+    EXPECT_TRUE(represented) << "triangle " << t << " is met at (" << p[0] << ", " << p[1] << ", " << p[2]
+                             << ") but no hit is there";
+  }
+  hitsSeen += static_cast<int>(brute.size());
+}
+} // namespace
+
+TEST(Oracle, LinearQueriesFindEveryTriangleTheyMeetAndNoOther)
+{
+  // The box tests of the descent are plain floating point, grown by a margin: they must
+  // never drop a box or triangle that the exact test meets. The cube's faces are flat
+  // boxes, and many segments here end on a face plane, lie in one or cross an edge.
+  const InputComplex c = InputComplex::build(shapes::cube(2, {0, 0, 0}, 3));
+  const SurfaceOracle oracle(c);
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> coordinate(-1.5, 1.5);
+  std::uniform_int_distribution<int> pick(0, 5);
+  auto randomPoint = [&] {
+    Vec3 p{coordinate(random), coordinate(random), coordinate(random)};
+    const int snap = pick(random); // half the points on a face plane
+    if (snap < 3)
+      p[snap] = pick(random) < 3 ? 1.0 : -1.0;
+    return p;
+  };
+  int segmentHits = 0, rayHits = 0;
+  for (int k = 0; k < 3000; ++k)
+  {
+    const Vec3 a = randomPoint();
+    Vec3 b = randomPoint();
+    if (k % 5 == 0) // in the plane of a's face, or along an axis through it
+      for (int axis = 0; axis < 3; ++axis)
+        if (std::abs(a[axis]) == 1.0)
+          b[axis] = a[axis];
+    if (distance(a, b) == 0)
+      continue;
+    const Epick::Point_3 pa(a[0], a[1], a[2]), pb(b[0], b[1], b[2]);
+    expectSameHits(oracle.segmentIntersections(a, b), bruteForceHits(c, Epick::Segment_3(pa, pb)), segmentHits);
+    const Vec3 d = b - a;
+    expectSameHits(oracle.rayIntersections(a, d), bruteForceHits(c, Epick::Ray_3(pa, Epick::Vector_3(d[0], d[1], d[2]))),
+                   rayHits);
+    if (::testing::Test::HasFailure())
+      break;
+  }
+  EXPECT_GT(segmentHits, 1000);
+  EXPECT_GT(rayHits, 1000);
 }
 
 TEST(Oracle, RayFromCentreHitsOnce)
