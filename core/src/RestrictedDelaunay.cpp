@@ -384,7 +384,8 @@ void RestrictedDelaunay::recompute(const std::vector<CellHandle>& fresh)
 void RestrictedDelaunay::recomputeFacetsAndEdges(const std::vector<CellHandle>& fresh)
 {
   // Each facet once, from the first fresh cell that has it (as a serial loop would).
-  std::vector<Facet> facets;
+  std::vector<Facet>& facets = Scratch.facets;
+  facets.clear();
   for (CellHandle c : fresh)
     for (int i = 0; i < 4; ++i)
       if (claimFacet(c, i))
@@ -407,17 +408,13 @@ void RestrictedDelaunay::recomputeFacetsAndEdges(const std::vector<CellHandle>& 
   // Each edge once, as met first in the fresh cells' order (its circulation starts
   // there), sorted by key: the keys packed in 64 bits with the meeting order to break
   // ties sort like a stable sort of the edges, at a fraction of its cost.
-  struct Occurrence
-  {
-    std::uint64_t key;
-    std::uint32_t slot; ///< fresh cell index * 6 + edge index
-    bool operator<(const Occurrence& o) const { return key != o.key ? key < o.key : slot < o.slot; }
-  };
   static constexpr int EdgeEnds[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
   auto ordered = [](int id) { return static_cast<std::uint32_t>(id) ^ 0x80000000u; }; // keeps int order
-  std::vector<Occurrence> occurrences;
+  auto& occurrences = Scratch.occurrences; // {packed key, fresh cell index * 6 + edge index}
+  occurrences.clear();
   occurrences.reserve(6 * fresh.size());
-  std::vector<VertexHandle> corners; // vertices of fresh cells with restricted edges
+  std::vector<VertexHandle>& corners = Scratch.corners; // vertices of fresh cells with restricted edges
+  corners.clear();
   for (size_t k = 0; k < fresh.size(); ++k)
   {
     const CellHandle c = fresh[k];
@@ -434,14 +431,15 @@ void RestrictedDelaunay::recomputeFacetsAndEdges(const std::vector<CellHandle>& 
     }
   }
   std::sort(occurrences.begin(), occurrences.end());
-  std::vector<std::pair<EdgeKey, Edge>> dirty;
+  std::vector<std::pair<EdgeKey, Edge>>& dirty = Scratch.dirty;
+  dirty.clear();
   dirty.reserve(occurrences.size() / 3);
   for (size_t k = 0; k < occurrences.size(); ++k)
   {
-    if (k > 0 && occurrences[k].key == occurrences[k - 1].key)
+    if (k > 0 && occurrences[k].first == occurrences[k - 1].first)
       continue;
-    const CellHandle c = fresh[occurrences[k].slot / 6];
-    const int* ends = EdgeEnds[occurrences[k].slot % 6];
+    const CellHandle c = fresh[occurrences[k].second / 6];
+    const int* ends = EdgeEnds[occurrences[k].second % 6];
     dirty.emplace_back(edgeKey(c->vertex(ends[0]), c->vertex(ends[1])), Edge(c, ends[0], ends[1]));
   }
   auto byKey = [](const std::pair<EdgeKey, Edge>& x, const std::pair<EdgeKey, Edge>& y) { return x.first < y.first; };
@@ -475,8 +473,10 @@ void RestrictedDelaunay::recomputeFacetsAndEdges(const std::vector<CellHandle>& 
   for (const EdgeKey& key : gone)
     forget(Edges.find(key));
 
-  std::vector<EdgeRecord> records(dirty.size());
-  std::vector<char> restricted(dirty.size(), 0);
+  std::vector<EdgeRecord>& records = Scratch.records;
+  records.assign(dirty.size(), EdgeRecord());
+  std::vector<char>& restricted = Scratch.restricted;
+  restricted.assign(dirty.size(), 0);
   Pool.forEach(dirty.size(), [&](size_t k) {
     restricted[k] = !creaseOutOfReach(dirty[k].second) && dualCreaseHit(dirty[k].second, records[k]);
   });

@@ -9,6 +9,7 @@
 #include "WorkerPool.h"
 
 #include <array>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <optional>
@@ -212,6 +213,18 @@ private:
   long InPlaceMoves = 0;
   long IncrementalUpdates = 0, ScanningUpdates = 0;
   std::map<EdgeKey, EdgeRecord> Edges;
+  /// recomputeFacetsAndEdges' buffers, kept between calls: fresh memory for them every
+  /// batch cost a page fault per 4 KiB, 4.6% of refinement's time on fandisk at 2%.
+  struct UpdateBuffers
+  {
+    std::vector<Facet> facets;
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> occurrences;
+    std::vector<VertexHandle> corners;
+    std::vector<std::pair<EdgeKey, Edge>> dirty;
+    std::vector<EdgeRecord> records;
+    std::vector<char> restricted;
+  };
+  UpdateBuffers Scratch;
   std::vector<VertexHandle> Pending; ///< inserted or invalidated since the last update()
   size_t NotedInsertions = 0;        ///< insertions among them
   size_t KnownVertices = 0;          ///< vertex count at the last update(); 0: never updated
