@@ -276,15 +276,17 @@ bool SliverPerturber::tryMove(VertexHandle v, const VertexSupport& support, cons
   if (to.point == from)
     return false;
 
-  std::vector<Facet> boundary;
-  const std::vector<CellHandle> region = Rdt.cellsDestroyedByMove(v, to.point, &boundary);
-  const Quality before = quality(region);
+  // The preview reads only the star: a move it refuses (about two in five on the
+  // elephant) need not find the cells in conflict with its point.
   {
     std::vector<CellHandle> star;
     Rdt.triangulation().incident_cells(v, std::back_inserter(star));
     if (previewRejects(v, toVec(to.point), quality(star)))
       return false;
   }
+  std::vector<Facet> boundary;
+  const std::vector<CellHandle> region = Rdt.cellsDestroyedByMove(v, to.point, &boundary);
+  const Quality before = quality(region);
   if (sureCellsReject(v, to.point, boundary, region, before))
     return false;
   const RestrictedState stateBefore = restrictedState(region);
