@@ -25,6 +25,15 @@ double density(double h) { return h > 0 ? 1.0 / (h * h * h) : 1.0; }
 VertexRing restrictedRing(const Delaunay& tr, VertexHandle v)
 {
   VertexRing ring;
+  restrictedRing(tr, v, ring);
+  return ring;
+}
+
+void restrictedRing(const Delaunay& tr, VertexHandle v, VertexRing& ring)
+{
+  ring.star.clear();
+  ring.tets.clear();
+  ring.boundary.clear();
   tr.incident_cells(v, std::back_inserter(ring.star));
   const Vec3 x = toVec(v->point());
   for (CellHandle c : ring.star)
@@ -56,7 +65,6 @@ VertexRing restrictedRing(const Delaunay& tr, VertexHandle v)
       ring.boundary.push_back(t);
     }
   }
-  return ring;
 }
 
 bool hasMeshTet(const Delaunay& tr, VertexHandle v)
@@ -302,9 +310,10 @@ PassReport MeshOptimizer::pass(const ResolvedCriteria& criteria, bool betweenBat
 
   // Jacobi: every target from the positions before any vertex of the pass moves.
   std::vector<Move> moves;
+  VertexRing ring; // one for the pass: its vectors keep their capacity from plan to plan
   for (VertexHandle v : vertices)
   {
-    const VertexRing ring = restrictedRing(tr, v);
+    restrictedRing(tr, v, ring);
     if (ring.tets.empty())
       continue;
     ++report.movable;

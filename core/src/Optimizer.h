@@ -56,6 +56,8 @@ struct VertexRing
 };
 
 VertexRing restrictedRing(const Delaunay& tr, VertexHandle v);
+/// The same into `ring`, whose vectors are cleared first (and keep their capacity).
+void restrictedRing(const Delaunay& tr, VertexHandle v, VertexRing& ring);
 
 /// Whether v is a vertex of some restricted tet, without building its ring.
 bool hasMeshTet(const Delaunay& tr, VertexHandle v);
