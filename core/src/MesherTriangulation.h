@@ -36,6 +36,9 @@ struct VertexInfo
                               ///< tets are all excellent (paper 2.7), or its last planned move was nil
   bool moveRefused = false;   ///< its last boundary move was taken back: locked until a neighbour is
                               ///< inserted (a neighbour's move seldom changes what refused it)
+  /// Whether some incident cell is a mesh tet (hasMeshTet): 1 or 0, or -1 when not known.
+  /// Reset whenever a cell around the vertex is made, restored or given its sub-domain.
+  signed char meshTet = -1;
 };
 
 /// Restricted state of one facet, stored on both cells that share it.

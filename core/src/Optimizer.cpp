@@ -69,6 +69,16 @@ void restrictedRing(const Delaunay& tr, VertexHandle v, VertexRing& ring)
 
 bool hasMeshTet(const Delaunay& tr, VertexHandle v)
 {
+  // Asked for every locked vertex of every pass, only to count them: most stars have
+  // not changed since the last pass.
+  signed char& known = v->info().meshTet;
+  if (known < 0)
+    known = hasMeshTetUncached(tr, v) ? 1 : 0;
+  return known == 1;
+}
+
+bool hasMeshTetUncached(const Delaunay& tr, VertexHandle v)
+{
   // Most vertices' own cell answers; the star is walked only when it does not.
   const CellHandle first = v->cell();
   if (!tr.is_infinite(first) && isMeshTet(first))

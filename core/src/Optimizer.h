@@ -59,8 +59,11 @@ VertexRing restrictedRing(const Delaunay& tr, VertexHandle v);
 /// The same into `ring`, whose vectors are cleared first (and keep their capacity).
 void restrictedRing(const Delaunay& tr, VertexHandle v, VertexRing& ring);
 
-/// Whether v is a vertex of some restricted tet, without building its ring.
+/// Whether v is a vertex of some mesh tet, without building its ring; cached in
+/// VertexInfo::meshTet until a cell around v changes.
 bool hasMeshTet(const Delaunay& tr, VertexHandle v);
+/// The same, always walking the star (the cache's reference).
+bool hasMeshTetUncached(const Delaunay& tr, VertexHandle v);
 
 /// Natural ODT target (paper 2.5): (sum w_T c_T - B/2) / sum w_T, with w_T = |T| / h_T^3
 /// and B = 1/6 sum_(i,p,q) N_ipq (|x_i - x_p|^2 + |x_i - x_q|^2) / h^3 over the boundary

@@ -381,8 +381,16 @@ void RestrictedDelaunay::recompute(const std::vector<CellHandle>& fresh)
   recomputeFacetsAndEdges(fresh);
 }
 
+void RestrictedDelaunay::forgetMeshTetFlags(const std::vector<CellHandle>& cells)
+{
+  for (CellHandle c : cells)
+    for (int i = 0; i < 4; ++i)
+      c->vertex(i)->info().meshTet = -1;
+}
+
 void RestrictedDelaunay::recomputeFacetsAndEdges(const std::vector<CellHandle>& fresh)
 {
+  forgetMeshTetFlags(fresh); // their sub-domains are decided below
   // Each facet once, from the first fresh cell that has it (as a serial loop would).
   std::vector<Facet>& facets = Scratch.facets;
   facets.clear();
@@ -579,6 +587,7 @@ bool RestrictedDelaunay::relocate(VertexHandle v, const Point& p, VertexKind kin
   }
   lowerDistancesAfterMove(v->info(), kind, distance(from, toVec(p)));
   v->info().starRadius = 0; // its whole new star is among the fresh cells
+  forgetMeshTetFlags(fresh); // from `first` on are this move's; earlier ones are forgotten twice, harmlessly
   v->info().kind = kind;
   v->info().index = index;
   for (auto it = fresh.begin() + first; it != fresh.end(); ++it)
@@ -878,6 +887,7 @@ void RestrictedDelaunay::restoreTrialCells(const TrialState& trial)
         s.vertices[i]->set_cell(cells[k]);
       }
   }
+  forgetMeshTetFlags(cells);
   for (size_t k = 0; k < saved.size(); ++k)
   {
     const CellHandle c = cells[k];

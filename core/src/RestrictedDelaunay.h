@@ -187,6 +187,8 @@ private:
   struct TrialState;
   void restoreTrialCells(const TrialState& trial);
   void computeCell(CellHandle c);
+  /// Marks the vertices of the cells as not knowing whether they touch a mesh tet.
+  static void forgetMeshTetFlags(const std::vector<CellHandle>& cells);
   /// A radius around the cell's circumcenter that no surface point is inside (0 if none known).
   double surfaceFreeRadius(CellHandle c) const;
   void computeFacet(CellHandle c, int i);

@@ -7,6 +7,7 @@
 #include "../../core/src/IndependentSet.h"
 #include "../../core/src/InitialSamples.h"
 #include "../../core/src/RefinementCriteria.h"
+#include "../../core/src/Optimizer.h"
 #include "../../core/src/RestrictedDelaunay.h"
 #include "../../core/src/RobustCircumcenter.h"
 #include "../../core/src/SizingField.h"
@@ -136,6 +137,9 @@ inline Mismatches compareWithFreshComputation(InternalMesh& m)
   {
     const VertexInfo& info = v->info();
     if (info.restrictedEdges != incident[info.id])
+      ++out.vertexCaches;
+    // Whether a mesh tet touches the vertex, once known, holds until a cell around it changes.
+    if (info.meshTet >= 0 && (info.meshTet == 1) != hasMeshTetUncached(tr, v))
       ++out.vertexCaches;
     // A cached distance may be a lower bound (after a short move), never more than the
     // distance: it decides which oracle queries are skipped.

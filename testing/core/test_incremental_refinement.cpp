@@ -228,6 +228,52 @@ int tryAndUndo(InternalMesh& m, const std::vector<std::pair<VertexHandle, Point>
   return tried;
 }
 
+TEST(MeshTetFlags, FollowTheStarsThroughBatchesMovesAndUndoneTrials)
+{
+  // hasMeshTet caches its answer per vertex until a cell around it changes. Asked for
+  // every vertex between batches and trials, it must always agree with a walk of the
+  // star; the answers must also change along the way, or the check could not fail.
+  InternalMesh m(shapes::cube(2.0, {0, 0, 0}, 3), 150, 0.3, 1);
+  const PscMembership membership(m.complex);
+  std::map<int, bool> first;
+  int changed = 0, asked = 0;
+  auto askAll = [&] {
+    for (auto v = m.tr.finite_vertices_begin(); v != m.tr.finite_vertices_end(); ++v)
+    {
+      const bool has = hasMeshTet(m.tr, v);
+      ++asked;
+      const auto [it, inserted] = first.emplace(v->info().id, has);
+      changed += !inserted && it->second != has;
+      it->second = has;
+    }
+  };
+  askAll();
+  for (int round = 0; round < 8; ++round)
+  {
+    refineInBatches(m, membership, 1, 1);
+    askAll();
+    EXPECT_EQ(compareWithFreshComputation(m).vertexCaches, 0) << "after batch " << round;
+  }
+  tryAndUndo(m, someMoves(m, 100, 19), TrialStage::Complete);
+  EXPECT_EQ(compareWithFreshComputation(m).vertexCaches, 0) << "after undone trials";
+  for (const auto& [v, p] : someMoves(m, 60, 23))
+    m.rdt.moveVertex(v, p, v->info().kind, v->info().index);
+  EXPECT_EQ(compareWithFreshComputation(m).vertexCaches, 0) << "after moves";
+  // Surface vertices pushed out of the cube: their stars, and their neighbours', lose
+  // or gain mesh tets, so answers change.
+  askAll();
+  std::vector<VertexHandle> pushed;
+  for (auto v = m.tr.finite_vertices_begin(); v != m.tr.finite_vertices_end() && pushed.size() < 12; ++v)
+    if (v->info().kind == VertexKind::Surface)
+      pushed.push_back(v);
+  for (VertexHandle v : pushed)
+    m.rdt.moveVertex(v, toPoint(1.6 * toVec(v->point())), VertexKind::Interior, -1);
+  askAll();
+  EXPECT_EQ(compareWithFreshComputation(m).vertexCaches, 0) << "after pushing surface vertices out";
+  EXPECT_GT(asked, 1000);
+  EXPECT_GT(changed, 0) << "no vertex changed its answer: the cache went untested";
+}
+
 TEST(TrialMoves, AnUndoneTrialLeavesEveryRecordAsItWas)
 {
   InternalMesh m(shapes::cylinder(0.5, 2.0, 32, 8), 300, 0.3, 1, cylinderCriteria());
