@@ -858,6 +858,7 @@ void RestrictedDelaunay::restoreTrialCells(const TrialState& trial)
   {
     std::vector<CellHandle> fresh = trial.fresh;
     std::sort(fresh.begin(), fresh.end());
+    fresh.erase(std::unique(fresh.begin(), fresh.end()), fresh.end()); // each deleted once
     // Each saved cell's outside neighbour now faces a new cell: otherwise the region
     // was not what the move destroyed, and rebuilding it would corrupt the triangulation.
     for (const SavedCell& s : saved)
