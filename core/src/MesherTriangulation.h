@@ -12,6 +12,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_vertex_base_3.h>
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 
@@ -37,7 +38,8 @@ struct VertexInfo
   bool moveRefused = false;   ///< its last boundary move was taken back: locked until a neighbour is
                               ///< inserted (a neighbour's move seldom changes what refused it)
   /// Whether some incident cell is a mesh tet (hasMeshTet): 1 or 0, or -1 when not known.
-  /// Reset whenever a cell around the vertex is made, restored or given its sub-domain.
+  /// Reset when a cell around the vertex gets its sub-domain (every new cell does, in
+  /// recomputeFacetsAndEdges) or is restored by an undone trial.
   signed char meshTet = -1;
 };
 
@@ -138,6 +140,17 @@ inline std::array<Vec3, 4> cellPointsWith(CellHandle c, VertexHandle moved = Ver
 inline std::array<VertexHandle, 3> facetVertices(CellHandle c, int i)
 {
   return {c->vertex((i + 1) & 3), c->vertex((i + 2) & 3), c->vertex((i + 3) & 3)};
+}
+
+/// The positions 0-3 of a tet's vertices sorted by vertex id: computing on them in that
+/// order gives the same bits whatever order a cell lists its vertices in (a move's new
+/// cells are judged before the move and after it, and CGAL orders them its own way).
+inline std::array<int, 4> orderById(const std::array<VertexHandle, 4>& vertices)
+{
+  std::array<int, 4> order{0, 1, 2, 3};
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return vertices[a]->info().id < vertices[b]->info().id; });
+  return order;
 }
 
 } // namespace isotet::detail

@@ -587,7 +587,6 @@ bool RestrictedDelaunay::relocate(VertexHandle v, const Point& p, VertexKind kin
   }
   lowerDistancesAfterMove(v->info(), kind, distance(from, toVec(p)));
   v->info().starRadius = 0; // its whole new star is among the fresh cells
-  forgetMeshTetFlags(fresh); // from `first` on are this move's; earlier ones are forgotten twice, harmlessly
   v->info().kind = kind;
   v->info().index = index;
   for (auto it = fresh.begin() + first; it != fresh.end(); ++it)
@@ -737,40 +736,23 @@ bool RestrictedDelaunay::claimFacet(CellHandle c, int i)
   return true;
 }
 
-namespace {
-/// The cell's vertices and points in the order of the vertex ids: computations on them
-/// give the same bits whatever order a cell lists its vertices in.
-void sortById(std::array<VertexHandle, 4>& vertices, std::array<Point, 4>& points)
-{
-  std::array<int, 4> order{0, 1, 2, 3};
-  std::sort(order.begin(), order.end(),
-            [&](int a, int b) { return vertices[a]->info().id < vertices[b]->info().id; });
-  const auto v = vertices;
-  const auto p = points;
-  for (int k = 0; k < 4; ++k)
-  {
-    vertices[k] = v[order[k]];
-    points[k] = p[order[k]];
-  }
-}
-} // namespace
-
 template <class KnownNear>
-int RestrictedDelaunay::subdomainByFreeBalls(VertexHandle moved, std::array<VertexHandle, 4> vertices,
-                                             std::array<Point, 4> points, KnownNear&& knownNear) const
+int RestrictedDelaunay::subdomainByFreeBalls(VertexHandle moved, const std::array<VertexHandle, 4>& vertices,
+                                             const std::array<Point, 4>& points, KnownNear&& knownNear) const
 {
   // A move's new cells are judged before and after it is made, listed in different
   // orders: in id order the circumcenter is the same to the last bit.
-  sortById(vertices, points);
-  const Vec3 center = toVec(robustCircumcenter(points[0], points[1], points[2], points[3]));
-  const double radius = distance(center, toVec(points[0]));
+  const std::array<int, 4> order = orderById(vertices);
+  const Vec3 center =
+    toVec(robustCircumcenter(points[order[0]], points[order[1]], points[order[2]], points[order[3]]));
+  const double radius = distance(center, toVec(points[order[0]]));
   // An interior vertex u at distance d(u) from the surface: a circumcenter nearer to u
   // than that lies on u's side of the surface. A cell of u from before the move whose
   // circumcenter is as near tells which side (sub-domain) that is.
   const double margin = 1 - 1e-9;
   for (int i = 0; i < 4; ++i)
   {
-    const VertexHandle u = vertices[i];
+    const VertexHandle u = vertices[order[i]];
     if (u == moved || u->info().kind != VertexKind::Interior)
       continue;
     const double freeRadius = margin * surfaceDistance(u);

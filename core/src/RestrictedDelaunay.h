@@ -181,10 +181,10 @@ private:
   /// `inPlace`, if given, tells whether the point was set in place.
   bool relocate(VertexHandle v, const Point& p, VertexKind kind, int index, std::vector<CellHandle>& fresh,
                 bool* inPlace = nullptr);
+  struct TrialState;
   /// Puts the cells of a trial back as they were saved: in place, the records; after a
   /// re-triangulation, the cells themselves, rebuilt from their saved vertices and
   /// neighbours in place of the new ones (no predicate, no oracle query).
-  struct TrialState;
   void restoreTrialCells(const TrialState& trial);
   void computeCell(CellHandle c);
   /// Marks the vertices of the cells as not knowing whether they touch a mesh tet.
@@ -197,8 +197,8 @@ private:
   /// trialSubdomain's rule, with `knownNear(u, radius)` giving the sub-domain of a cell
   /// of u (as it was before the move) whose circumcenter is nearer to u than radius.
   template <class KnownNear>
-  int subdomainByFreeBalls(VertexHandle moved, std::array<VertexHandle, 4> vertices, std::array<Point, 4> points,
-                           KnownNear&& knownNear) const;
+  int subdomainByFreeBalls(VertexHandle moved, const std::array<VertexHandle, 4>& vertices,
+                           const std::array<Point, 4>& points, KnownNear&& knownNear) const;
   /// Raises each vertex's starRadius to the fresh cells' circumradii.
   void raiseStarRadii(const std::vector<CellHandle>& fresh);
   /// The edge's dual face surely misses every crease, by its endpoints' star radii.

@@ -62,11 +62,9 @@ Vec3 unit(const Vec3& v)
 
 /// Smallest dihedral angle of a tet given by vertices and points, computed in the order
 /// of the vertex ids: the same bits for a cell predicted before a move and made by it.
-double minDihedralById(std::array<VertexHandle, 4> vertices, std::array<Vec3, 4> points)
+double minDihedralById(const std::array<VertexHandle, 4>& vertices, const std::array<Vec3, 4>& points)
 {
-  std::array<int, 4> order{0, 1, 2, 3};
-  std::sort(order.begin(), order.end(),
-            [&](int a, int b) { return vertices[a]->info().id < vertices[b]->info().id; });
+  const std::array<int, 4> order = orderById(vertices);
   std::array<Vec3, 4> sorted;
   for (int k = 0; k < 4; ++k)
     sorted[k] = points[order[k]];
