@@ -186,17 +186,16 @@ bool SliverPerturber::meetsCriteria(const std::vector<CellHandle>& cells) const
   return true;
 }
 
-bool SliverPerturber::previewRejects(VertexHandle v, const Vec3& to, const Quality& before) const
+bool SliverPerturber::previewRejects(VertexHandle v, const Vec3& to) const
 {
   // When the star keeps its cells the move's outcome can be read off without moving:
-  // the star's mesh tets with v at `to` (restricted flags as they are now). Only a
-  // clear loss is rejected here; a move that changes the triangulation (the way most
-  // slivers go) is decided by a real move.
+  // the star's mesh tets with v at `to` (restricted flags as they are now), against the
+  // same tets now. Only a clear loss is rejected here; a move that changes the
+  // triangulation (the way most slivers go) is decided by a real move.
   const Delaunay& tr = Rdt.triangulation();
-  if (!Rdt.starStaysDelaunay(v, toPoint(to)))
+  std::vector<CellHandle> star; // the whole star once the test passes
+  if (!Rdt.starStaysDelaunay(v, toPoint(to), &star))
     return false;
-  std::vector<CellHandle> star;
-  tr.incident_cells(v, std::back_inserter(star));
   Quality after;
   for (CellHandle c : star)
   {
@@ -204,7 +203,7 @@ bool SliverPerturber::previewRejects(VertexHandle v, const Vec3& to, const Quali
       continue;
     after.add(minDihedralOf(cellPointsWith(c, v, to)), Settings.sliverBound);
   }
-  return !after.improvesOn(before);
+  return !after.improvesOn(quality(star));
 }
 
 bool SliverPerturber::relocatedRejects(const std::vector<CellHandle>& fresh, const Quality& before) const
@@ -276,12 +275,8 @@ bool SliverPerturber::tryMove(VertexHandle v, const VertexSupport& support, cons
 
   // The preview reads only the star: a move it refuses (about two in five on the
   // elephant) need not find the cells in conflict with its point.
-  {
-    std::vector<CellHandle> star;
-    Rdt.triangulation().incident_cells(v, std::back_inserter(star));
-    if (previewRejects(v, toVec(to.point), quality(star)))
-      return false;
-  }
+  if (previewRejects(v, toVec(to.point)))
+    return false;
   std::vector<Facet> boundary;
   const std::vector<CellHandle> region = Rdt.cellsDestroyedByMove(v, to.point, &boundary);
   const Quality before = quality(region);

@@ -76,7 +76,9 @@ private:
   bool perturbVertex(VertexHandle v, CellHandle sliver);
   bool perturbNeighbourInto(CellHandle sliver, std::set<int>& tried);
   bool tryMove(VertexHandle v, const VertexSupport& support, const Vec3& to);
-  bool previewRejects(VertexHandle v, const Vec3& to, const Quality& before) const;
+  /// A move that keeps v's star: true when its mesh tets with v at `to` are no better
+  /// than they are now.
+  bool previewRejects(VertexHandle v, const Vec3& to) const;
   /// After a trial's relocation, before its records: true when the move is no better
   /// than `before` (the test tryMove makes again on the records).
   bool relocatedRejects(const std::vector<CellHandle>& fresh, const Quality& before) const;
