@@ -164,40 +164,62 @@ SurfaceOracle::SurfaceOracle(const InputComplex& complex)
 SurfaceOracle::~SurfaceOracle() = default;
 
 namespace {
-/// Whether the points origin + t direction, t in [0, tEnd], meet the box grown by
-/// `margin` on every side: the slab test in plain floating point. The margin (far above
-/// the rounding of t on the scale of the model) makes it conservative: it never misses
-/// a box the exact test hits; a NaN never rejects.
-bool linearQueryMayMeetBox(const Vec3& origin, const Vec3& direction, double tEnd, const CGAL::Bbox_3& box,
-                           double margin)
+/// Whether the points origin + t direction, t in [0, tEnd], meet a box grown by `margin`
+/// on every side: the slab test in plain floating point, set up once per query (the
+/// reciprocals of the direction, which bound each slab) since a query tests some thirty
+/// boxes. The margin (far above the rounding of t on the scale of the model) makes it
+/// conservative: it never misses a box the exact test hits; a NaN never rejects.
+class LinearQueryBoxTest
 {
-  double t0 = 0, t1 = tEnd;
-  for (int axis = 0; axis < 3; ++axis)
+public:
+  LinearQueryBoxTest(const Vec3& origin, const Vec3& direction, double tEnd, double margin)
+    : Origin(origin)
+    , TEnd(tEnd)
+    , Margin(margin)
   {
-    const double lo = box.min(axis) - margin, hi = box.max(axis) + margin;
-    const double a = origin[axis], d = direction[axis];
-    if (d == 0)
+    for (int axis = 0; axis < 3; ++axis)
     {
-      if (a < lo || a > hi)
-        return false;
-      continue;
+      Parallel[axis] = direction[axis] == 0;
+      Inverse[axis] = Parallel[axis] ? 0 : 1.0 / direction[axis];
+      Reversed[axis] = direction[axis] < 0;
     }
-    double tNear = (lo - a) / d, tFar = (hi - a) / d;
-    if (tNear > tFar)
-      std::swap(tNear, tFar);
-    if (tNear > t0)
-      t0 = tNear;
-    if (tFar < t1)
-      t1 = tFar;
-    if (t0 > t1)
-      return false;
   }
-  return true;
-}
+
+  bool mayMeet(const CGAL::Bbox_3& box) const
+  {
+    double t0 = 0, t1 = TEnd;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      const double lo = box.min(axis) - Margin, hi = box.max(axis) + Margin;
+      const double a = Origin[axis];
+      if (Parallel[axis])
+      {
+        if (a < lo || a > hi)
+          return false;
+        continue;
+      }
+      const double tNear = ((Reversed[axis] ? hi : lo) - a) * Inverse[axis];
+      const double tFar = ((Reversed[axis] ? lo : hi) - a) * Inverse[axis];
+      if (tNear > t0)
+        t0 = tNear;
+      if (tFar < t1)
+        t1 = tFar;
+      if (t0 > t1)
+        return false;
+    }
+    return true;
+  }
+
+private:
+  Vec3 Origin;
+  double TEnd, Margin;
+  double Inverse[3];
+  bool Parallel[3], Reversed[3];
+};
 
 /// CGAL's listing of all intersections (Listing_intersection_traits, the same traversal
 /// in the same order, the same exact intersection per triangle), with the box tests of
-/// the descent and a box test before each triangle made by linearQueryMayMeetBox. Being
+/// the descent and a box test before each triangle made by LinearQueryBoxTest. Being
 /// conservative, they only let through boxes and triangles whose exact test then fails,
 /// so the hits are CGAL's, in CGAL's order. The gain is the test before each triangle:
 /// most queries (84% on the elephant) meet no triangle, and a box test is cheaper than
@@ -209,10 +231,7 @@ public:
   FastBoxListingTraits(const Tree& tree, const Vec3& origin, const Vec3& direction, double tEnd, double margin,
                        Out out)
     : Traits(tree.traits())
-    , Origin(origin)
-    , Direction(direction)
-    , TEnd(tEnd)
-    , Margin(margin)
+    , Box(origin, direction, tEnd, margin)
     , Output(out)
   {
   }
@@ -220,7 +239,7 @@ public:
   void intersection(const Query& query, const typename Tree::Primitive& primitive)
   {
     const Triangle& t = primitive.datum();
-    if (!linearQueryMayMeetBox(Origin, Direction, TEnd, t.bbox(), Margin))
+    if (!Box.mayMeet(t.bbox()))
       return;
     if (auto hit = Traits.intersection_object()(query, primitive))
       *Output++ = *hit;
@@ -228,13 +247,12 @@ public:
   template <class Node>
   bool do_intersect(const Query&, const Node& node) const
   {
-    return linearQueryMayMeetBox(Origin, Direction, TEnd, node.bbox(), Margin);
+    return Box.mayMeet(node.bbox());
   }
 
 private:
   const typename Tree::AABB_traits& Traits;
-  Vec3 Origin, Direction;
-  double TEnd, Margin;
+  LinearQueryBoxTest Box;
   Out Output;
 };
 
