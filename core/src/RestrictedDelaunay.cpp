@@ -1,4 +1,5 @@
 #include "RestrictedDelaunay.h"
+#include "VertexRelocation.h"
 
 #include "RobustCircumcenter.h"
 
@@ -575,13 +576,9 @@ bool RestrictedDelaunay::relocate(VertexHandle v, const Point& p, VertexKind kin
   {
     if (inPlace)
       *inPlace = false;
-    const VertexHandle w = Tr.move_if_no_collision_and_give_new_cells(v, p, std::back_inserter(fresh));
-    if (w != v)
-    {
-      fresh.resize(first);
+    if (!relocateVertex(Tr, v, p, fresh))
       return false;
-    }
-    // CGAL reports them in address order; creation order keeps runs reproducible.
+    // Creation order keeps runs reproducible (the link's cells come in its own order).
     std::sort(fresh.begin() + first, fresh.end(),
               [](CellHandle a, CellHandle b) { return a->time_stamp() < b->time_stamp(); });
   }
