@@ -73,7 +73,42 @@ void starOf(VertexHandle v, std::vector<CellHandle>& star)
     c->tds_data().clear();
 }
 
-/// A facet's three link indices, sorted, in one integer.
+/// A small open-addressing map from non-zero 64-bit keys to non-negative ints: a link
+/// has a few dozen vertices and a hole a few dozen facets, and a sorted vector's binary
+/// search cost more here than the rest of the matching (its branches mispredict).
+class SmallKeyMap
+{
+public:
+  explicit SmallKeyMap(size_t entries)
+  {
+    while ((size_t(1) << Bits) < 2 * entries)
+      ++Bits;
+    Slots.assign(size_t(1) << Bits, {0, -1});
+  }
+  /// The value of `key`, or -1.
+  int find(std::uint64_t key) const
+  {
+    for (size_t s = slot(key);; s = (s + 1) & (Slots.size() - 1))
+      if (Slots[s].first == key || Slots[s].first == 0)
+        return Slots[s].first == key ? Slots[s].second : -1;
+  }
+  void insert(std::uint64_t key, int value)
+  {
+    size_t s = slot(key);
+    while (Slots[s].first != 0)
+      s = (s + 1) & (Slots.size() - 1);
+    Slots[s] = {key, value};
+  }
+
+private:
+  size_t slot(std::uint64_t key) const { return size_t((key * 0x9E3779B97F4A7C15ull) >> (64 - Bits)); }
+  int Bits = 1;
+  std::vector<std::pair<std::uint64_t, int>> Slots;
+};
+
+std::uint64_t vertexKey(VertexHandle u) { return reinterpret_cast<std::uintptr_t>(&*u); }
+
+/// A facet's three link indices, sorted, in one integer (never 0: the indices differ).
 std::uint64_t facetKey(int a, int b, int c)
 {
   if (a > b)
@@ -117,43 +152,46 @@ bool relocateVertex(Delaunay& tr, VertexHandle v, const Point& p, std::vector<Ce
   std::vector<CellHandle> pointStar;
   starOf(q, pointStar);
 
-  // 2. The link of v: every vertex of its star but v, indexed in creation order.
+  // 2. The link of v: every vertex of its star but v, indexed as the star's cells list
+  // them (a deterministic order, in which each is near the last).
   std::vector<VertexHandle> link;
-  for (CellHandle c : star)
+  std::vector<std::array<int, 4>> linkIndex(star.size()); // of each star cell's vertices; v: -1
+  SmallKeyMap indexOf(3 * star.size());
+  for (size_t j = 0; j < star.size(); ++j)
   {
+    const CellHandle c = star[j];
     if (tr.is_infinite(c))
       inconsistent("the star of a vertex inside the hull reached the infinite vertex");
     for (int k = 0; k < 4; ++k)
-      if (c->vertex(k) != v)
-        link.push_back(c->vertex(k));
+    {
+      const VertexHandle u = c->vertex(k);
+      if (u == v)
+      {
+        linkIndex[j][k] = -1;
+        continue;
+      }
+      int index = indexOf.find(vertexKey(u));
+      if (index < 0)
+      {
+        index = static_cast<int>(link.size());
+        link.push_back(u);
+        indexOf.insert(vertexKey(u), index);
+      }
+      linkIndex[j][k] = index;
+    }
   }
-  const auto byStamp = [](VertexHandle a, VertexHandle b) { return a->time_stamp() < b->time_stamp(); };
-  std::sort(link.begin(), link.end(), byStamp);
-  link.erase(std::unique(link.begin(), link.end()), link.end());
-  const auto indexOf = [&](VertexHandle u) {
-    return static_cast<int>(std::lower_bound(link.begin(), link.end(), u, byStamp) - link.begin());
-  };
 
   // 3. Its Delaunay triangulation. Cells of the new triangulation inside the hole have
   // their vertices on the link and empty circumspheres, so they are cells of this one
-  // (the symbolic perturbation depends on the points only, so ties break alike). The
-  // vertices go in as the star's cells list them: each near the last, a short locate.
+  // (the symbolic perturbation depends on the points only, so ties break alike).
   LinkTriangulation local;
-  std::vector<char> added(link.size(), 0);
   LinkCell hint;
-  for (CellHandle c : star)
-    for (int k = 0; k < 4; ++k)
-    {
-      if (c->vertex(k) == v)
-        continue;
-      const int index = indexOf(c->vertex(k));
-      if (added[index])
-        continue;
-      added[index] = 1;
-      const LinkVertex lv = local.insert(link[index]->point(), hint);
-      lv->info() = index;
-      hint = lv->cell();
-    }
+  for (size_t k = 0; k < link.size(); ++k)
+  {
+    const LinkVertex lv = local.insert(link[k]->point(), hint);
+    lv->info() = static_cast<int>(k);
+    hint = lv->cell();
+  }
   if (local.dimension() != 3 || local.number_of_vertices() != link.size())
     inconsistent("the link of an interior vertex does not span a volume");
 
@@ -162,19 +200,13 @@ bool relocateVertex(Delaunay& tr, VertexHandle v, const Point& p, std::vector<Ce
   // v's side: both triangulations orient their cells positively, so that side's cell
   // lists the facet's three vertices in an order of the same parity as the star cell
   // does, with the fourth vertex last.
-  struct HoleFacet
-  {
-    std::uint64_t key;
-    int j; ///< its star cell
-    bool operator<(const HoleFacet& o) const { return key < o.key; }
-  };
   struct Outside
   {
     CellHandle cell;
     int index;
   };
   std::vector<Outside> outside(star.size());
-  std::vector<HoleFacet> hole(star.size());
+  SmallKeyMap hole(star.size()); // a hole facet's key to its star cell
   std::vector<int> facetParity(star.size());
   for (size_t j = 0; j < star.size(); ++j)
   {
@@ -187,7 +219,7 @@ bool relocateVertex(Delaunay& tr, VertexHandle v, const Point& p, std::vector<Ce
     for (int m = 0; m < 3; ++m)
     {
       order[m] = (iv + 1 + m) & 3;
-      index[m] = indexOf(c->vertex(order[m]));
+      index[m] = linkIndex[j][order[m]];
     }
     order[3] = iv;
     // The parity of the positions listed in increasing link index (as a local cell is
@@ -201,9 +233,8 @@ bool relocateVertex(Delaunay& tr, VertexHandle v, const Point& p, std::vector<Ce
           swaps ^= 1;
         }
     facetParity[j] = swaps;
-    hole[j] = {facetKey(index[0], index[1], index[2]), static_cast<int>(j)};
+    hole.insert(facetKey(index[0], index[1], index[2]), static_cast<int>(j));
   }
-  std::sort(hole.begin(), hole.end());
   std::vector<LinkCell> filling;
   std::vector<char> matched(star.size(), 0);
   for (auto lc = local.finite_cells_begin(); lc != local.finite_cells_end(); ++lc)
@@ -216,9 +247,8 @@ bool relocateVertex(Delaunay& tr, VertexHandle v, const Point& p, std::vector<Ce
         position[m] = (f + 1 + m) & 3;
         index[m] = lc->vertex(position[m])->info();
       }
-      const HoleFacet probe{facetKey(index[0], index[1], index[2]), -1};
-      const auto at = std::lower_bound(hole.begin(), hole.end(), probe);
-      if (at == hole.end() || at->key != probe.key)
+      const int j = hole.find(facetKey(index[0], index[1], index[2]));
+      if (j < 0)
         continue;
       int swaps = parity({position[0], position[1], position[2], f});
       for (int a = 0; a < 2; ++a)
@@ -228,11 +258,11 @@ bool relocateVertex(Delaunay& tr, VertexHandle v, const Point& p, std::vector<Ce
             std::swap(index[b], index[b + 1]);
             swaps ^= 1;
           }
-      if (swaps != facetParity[at->j])
+      if (swaps != facetParity[j])
         continue; // the cell on the other side of the facet, outside the hole
-      if (matched[at->j]++)
+      if (matched[j]++)
         inconsistent("a facet of the hole bounds two cells of the link's triangulation");
-      lc->info().boundary[f] = at->j;
+      lc->info().boundary[f] = j;
       if (!lc->info().inside)
       {
         lc->info().inside = true;
