@@ -644,6 +644,9 @@ void WriteBinary(Data* data, const std::string& path, MessageCollector& messages
   writer->SetInputData(data);
   writer->SetFileName(path.c_str());
   writer->SetDataModeToBinary(); // inline binary: appended data breaks Debian's ParaView
+  // zlib at level 1 instead of VTK's 5: fandisk at 2% (192 K tets) wrote in 0.23 s
+  // against 0.58 s, for a file 2% larger (9.8 against 9.6 MB); same reader, same format.
+  writer->SetCompressionLevel(1);
   if (!writer->Write())
     messages.ThrowIfError();
   messages.ThrowIfError();
