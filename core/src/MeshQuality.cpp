@@ -23,20 +23,24 @@ std::array<double, 2> dihedralAngleRange(const Vec3& a, const Vec3& b, const Vec
       m = -1.0 * m;
     n[i] = m;
   }
-  double lo = 180, hi = 0;
-  const double pi = std::acos(-1.0);
+  // The smallest angle has the largest cosine and the largest the smallest: two acos
+  // calls, not six (the optimizer and the perturbation ask for every tet they judge).
+  double length[4];
+  for (int i = 0; i < 4; ++i)
+    length[i] = norm(n[i]);
+  double largestCosine = -1, smallestCosine = 1;
   for (int i = 0; i < 4; ++i)
     for (int j = i + 1; j < 4; ++j)
     {
-      const double len = norm(n[i]) * norm(n[j]);
+      const double len = length[i] * length[j];
       if (len <= 0)
         return {0, 180};
       const double cosine = std::clamp(-dot(n[i], n[j]) / len, -1.0, 1.0);
-      const double angle = std::acos(cosine) * 180 / pi;
-      lo = std::min(lo, angle);
-      hi = std::max(hi, angle);
+      largestCosine = std::max(largestCosine, cosine);
+      smallestCosine = std::min(smallestCosine, cosine);
     }
-  return {lo, hi};
+  const double pi = std::acos(-1.0);
+  return {std::acos(largestCosine) * 180 / pi, std::acos(smallestCosine) * 180 / pi};
 }
 
 double radiusEdgeRatio(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
