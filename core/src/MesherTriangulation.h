@@ -56,14 +56,17 @@ struct FacetRecord
 /// creates new cells for every insertion, which is how the update finds what changed.
 struct CellInfo
 {
+  // First, next to CGAL's vertex and neighbour handles: the independent set reads the
+  // two stamps of every cell it draws or walks, at random places in memory (at the end
+  // of the record they were a cache miss of their own, most of its time per draw).
+  unsigned regionStamp = 0; ///< independent-set construction: which batch claimed this cell
+  unsigned walkStamp = 0;   ///< conflict walks: which walk visited this cell
   bool valid = false;
   int subdomain = 0;  ///< sub-domain of the circumcenter (dual Voronoi vertex), 0 outside
   Point circumcenter; ///< cached, as the refinement and later the optimizer ask often
-  std::array<FacetRecord, 4> facets;
-  unsigned regionStamp = 0; ///< independent-set construction: which batch claimed this cell
-  unsigned walkStamp = 0;   ///< conflict walks: which walk visited this cell
   unsigned badnessToken = 0; ///< criteria the cached tet badness is for (0: none); reset on recompute
   double badness = 0;
+  std::array<FacetRecord, 4> facets;
 };
 
 /// Vertex and cell bases carrying the infos above and a time stamp. With time stamps,
