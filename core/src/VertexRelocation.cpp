@@ -120,6 +120,29 @@ std::uint64_t facetKey(int a, int b, int c)
   return (std::uint64_t(a) << 42) | (std::uint64_t(b) << 21) | std::uint64_t(c);
 }
 
+/// A facet of a cell as the matching sees it: its key, and the parity of the cell's
+/// positions of its three vertices listed by increasing link index, with the position
+/// opposite the facet last. Two positively oriented cells on the same side of the facet
+/// agree on it; two on opposite sides do not.
+struct FacetSide
+{
+  std::uint64_t key;
+  int parity;
+};
+
+FacetSide facetSide(std::array<int, 3> index, const std::array<int, 3>& position, int opposite)
+{
+  int swaps = parity({position[0], position[1], position[2], opposite});
+  for (int a = 0; a < 2; ++a) // sorting three by index, one transposition at a time
+    for (int b = 0; b < 2 - a; ++b)
+      if (index[b] > index[b + 1])
+      {
+        std::swap(index[b], index[b + 1]);
+        swaps ^= 1;
+      }
+  return {facetKey(index[0], index[1], index[2]), swaps};
+}
+
 [[noreturn]] void inconsistent(const char* what)
 {
   throw std::logic_error(std::string("relocateVertex: ") + what);
@@ -214,34 +237,22 @@ bool relocateVertex(Delaunay& tr, VertexHandle v, const Point& p, std::vector<Ce
     const int iv = c->index(v);
     const CellHandle n = c->neighbor(iv);
     outside[j] = {n, n->index(c)};
-    std::array<int, 4> order; // the facet's vertices by their link index, v's position last
-    std::array<int, 3> index;
+    std::array<int, 3> position, index;
     for (int m = 0; m < 3; ++m)
     {
-      order[m] = (iv + 1 + m) & 3;
-      index[m] = linkIndex[j][order[m]];
+      position[m] = (iv + 1 + m) & 3;
+      index[m] = linkIndex[j][position[m]];
     }
-    order[3] = iv;
-    // The parity of the positions listed in increasing link index (as a local cell is
-    // matched below): sort the three positions by index, carrying the permutation's sign.
-    int swaps = parity(order);
-    for (int a = 0; a < 2; ++a)
-      for (int b = 0; b < 2 - a; ++b)
-        if (index[b] > index[b + 1])
-        {
-          std::swap(index[b], index[b + 1]);
-          swaps ^= 1;
-        }
-    facetParity[j] = swaps;
-    hole.insert(facetKey(index[0], index[1], index[2]), static_cast<int>(j));
+    const FacetSide side = facetSide(index, position, iv);
+    facetParity[j] = side.parity;
+    hole.insert(side.key, static_cast<int>(j));
   }
   std::vector<LinkCell> filling;
   std::vector<char> matched(star.size(), 0);
   for (auto lc = local.finite_cells_begin(); lc != local.finite_cells_end(); ++lc)
     for (int f = 0; f < 4; ++f)
     {
-      std::array<int, 3> index;
-      std::array<int, 3> position;
+      std::array<int, 3> position, index;
       for (int m = 0; m < 3; ++m)
       {
         position[m] = (f + 1 + m) & 3;
@@ -250,15 +261,7 @@ bool relocateVertex(Delaunay& tr, VertexHandle v, const Point& p, std::vector<Ce
       const int j = hole.find(facetKey(index[0], index[1], index[2]));
       if (j < 0)
         continue;
-      int swaps = parity({position[0], position[1], position[2], f});
-      for (int a = 0; a < 2; ++a)
-        for (int b = 0; b < 2 - a; ++b)
-          if (index[b] > index[b + 1])
-          {
-            std::swap(index[b], index[b + 1]);
-            swaps ^= 1;
-          }
-      if (swaps != facetParity[j])
+      if (facetSide(index, position, f).parity != facetParity[j])
         continue; // the cell on the other side of the facet, outside the hole
       if (matched[j]++)
         inconsistent("a facet of the hole bounds two cells of the link's triangulation");
