@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <iterator>
 #include <stdexcept>
+#include <string>
 
 namespace isotet::detail {
 
