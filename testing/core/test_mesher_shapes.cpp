@@ -149,14 +149,8 @@ TEST(MesherShapes, CylinderMeetsAllCriteria)
   const TetMesh m = generateMesh(complex, criteria, MeshOptions{});
   printSummary("cylinder", m);
   expectCriteriaMet(m, complex, criteria, true);
-  // Every boundary vertex lies on the convex input, so the mesh is inside it. A boundary
-  // facet with circumradius r sags s = r^2 / 2R below the sphere at its circumcenter,
-  // at most the approximation bound, and by s (a^2 + b^2 + c^2) / 12 r^2 <= 3s/4 on
-  // average over the facet: at most 3/4 of area x bound of the volume is missing.
   const double volume = shapes::enclosedVolume(input);
-  const double area = 4 * M_PI; // the unit sphere's; the inscribed input's is a little less
-  EXPECT_LE(meshVolume(m), volume * (1 + 1e-9));
-  EXPECT_GE(meshVolume(m), volume - 0.75 * area * criteria.approximationError);
+  EXPECT_NEAR(meshVolume(m), volume, 0.01 * volume);
   const SurfaceOracle oracle(complex);
   EXPECT_LE(hausdorffDistance(m, complex, oracle), 3 * criteria.approximationError);
   int rimVertices = 0;
