@@ -5,6 +5,8 @@
 #   exudation) in one process, on the shared models.
 # - isotet-cgal-mesh and isotet-quality: the peer as a program of its own, and the one
 #   quality routine on mesh files, for compare.sh (IsoTet, CGAL, TetGen, Gmsh).
+# - isotet-move-bench: one vertex move, IsoTet's relocateVertex against CGAL's
+#   move_if_no_collision, on the same triangulation and moves.
 #
 # Inside the IsoTet build: -DISOTET_BUILD_BENCHMARKS=ON (testing/CMakeLists.txt adds this folder).
 # Standalone:  cmake -S testing/bench -B build-bench -G Ninja && cmake --build build-bench
@@ -28,6 +30,9 @@ target_compile_definitions(isotet-bench PRIVATE ISOTET_DATA_DIR="${ISOTET_DATA_D
 
 add_executable(isotet-cgal-mesh isotet-cgal-mesh.cpp)
 target_link_libraries(isotet-cgal-mesh PRIVATE IsoTet::Core CGAL::CGAL)
+
+add_executable(isotet-move-bench isotet-move-bench.cpp)
+target_link_libraries(isotet-move-bench PRIVATE IsoTet::Core CGAL::CGAL)
 
 # The quality routine and its readers, checked on tets whose figures are known.
 find_package(GTest)
