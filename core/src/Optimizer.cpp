@@ -34,7 +34,10 @@ void restrictedRing(const Delaunay& tr, VertexHandle v, VertexRing& ring)
   ring.star.clear();
   ring.tets.clear();
   ring.boundary.clear();
-  tr.incident_cells(v, std::back_inserter(ring.star));
+  if (tr.dimension() == 3)
+    ring.walk.incidentCells(v, ring.star); // CGAL's order, and safe in the parallel plans
+  else
+    tr.incident_cells(v, std::back_inserter(ring.star));
   const Vec3 x = toVec(v->point());
   for (CellHandle c : ring.star)
   {
@@ -295,6 +298,13 @@ std::optional<MeshOptimizer::Move> MeshOptimizer::planMove(VertexHandle v, const
   return std::nullopt;
 }
 
+bool MeshOptimizer::plansInParallel(const ResolvedCriteria& criteria) const
+{
+  // Lloyd's target walks the star's edges with CGAL's marking walk, and a user's sizing
+  // field (a VTK probe) is not thread-safe: those plans run on one thread.
+  return Settings.rule == Optimizer::NaturalODT && !criteria.sizeField;
+}
+
 PassReport MeshOptimizer::pass(const ResolvedCriteria& criteria, bool betweenBatches)
 {
   const double smallestMove = betweenBatches ? Settings.smallestMoveBetweenBatches : Settings.smallestMove;
@@ -318,27 +328,47 @@ PassReport MeshOptimizer::pass(const ResolvedCriteria& criteria, bool betweenBat
   std::sort(vertices.begin(), vertices.end(),
             [](VertexHandle a, VertexHandle b) { return a->info().id < b->info().id; });
 
-  // Jacobi: every target from the positions before any vertex of the pass moves.
-  std::vector<Move> moves;
-  VertexRing ring; // one for the pass: its vectors keep their capacity from plan to plan
-  for (VertexHandle v : vertices)
-  {
+  // Jacobi: every target from the positions before any vertex of the pass moves. The
+  // plans only read the mesh, so they run in parallel, each into its own slot; the
+  // outcome is the same with any number of threads.
+  enum class Outcome : char { NoTets, Excellent, Settled, Moves };
+  std::vector<Outcome> outcomes(vertices.size());
+  std::vector<Move> planned(vertices.size());
+  auto plan = [&](size_t k) {
+    thread_local VertexRing ring; // its vectors keep their capacity from plan to plan
+    const VertexHandle v = vertices[k];
     restrictedRing(tr, v, ring);
     if (ring.tets.empty())
+      outcomes[k] = Outcome::NoTets;
+    else if (std::all_of(ring.tets.begin(), ring.tets.end(), [&](CellHandle c) { return isExcellent(c); }))
+      outcomes[k] = Outcome::Excellent;
+    else if (auto move = planMove(v, ring, criteria, smallestMove))
+    {
+      outcomes[k] = Outcome::Moves;
+      planned[k] = *move;
+    }
+    else
+      outcomes[k] = Outcome::Settled;
+  };
+  if (plansInParallel(criteria))
+    Rdt.pool().forEachHeavy(vertices.size(), plan);
+  else
+    for (size_t k = 0; k < vertices.size(); ++k)
+      plan(k);
+  std::vector<Move> moves;
+  for (size_t k = 0; k < vertices.size(); ++k)
+  {
+    if (outcomes[k] == Outcome::NoTets)
       continue;
     ++report.movable;
-    if (std::all_of(ring.tets.begin(), ring.tets.end(), [&](CellHandle c) { return isExcellent(c); }))
-    {
-      v->info().locked = true;
+    if (outcomes[k] == Outcome::Excellent)
       ++report.locked;
-      continue;
-    }
     // A vertex that stays (its target is where it is, or every step was refused) is
     // settled: like an excellent one it waits for a neighbour to be inserted or moved.
-    if (auto move = planMove(v, ring, criteria, smallestMove))
-      moves.push_back(*move);
+    if (outcomes[k] == Outcome::Moves)
+      moves.push_back(planned[k]);
     else
-      v->info().locked = true;
+      vertices[k]->info().locked = true;
   }
   for (const Move& m : moves)
   {

@@ -7,6 +7,7 @@
 
 #include "MesherTriangulation.h"
 #include "RefinementCriteria.h"
+#include "StarWalk.h"
 #include "VertexProjection.h"
 #include "isotet/Mesher.h"
 
@@ -53,6 +54,7 @@ struct VertexRing
     double sizing;  ///< mean sizing of its three vertices
   };
   std::vector<Triangle> boundary;
+  StarWalk walk; ///< scratch of the star's walk (a ring per thread makes it thread-safe)
 };
 
 VertexRing restrictedRing(const Delaunay& tr, VertexHandle v);
@@ -104,6 +106,8 @@ private:
   void unlockAfterMove(VertexHandle v);
   bool isExcellent(CellHandle c) const;
   int badFacetsAround(VertexHandle v, const ResolvedCriteria& criteria) const;
+  /// Whether a pass may plan its moves on several threads.
+  bool plansInParallel(const ResolvedCriteria& criteria) const;
   std::optional<Move> planMove(VertexHandle v, const VertexRing& ring, const ResolvedCriteria& criteria,
                                double smallestMove) const;
 

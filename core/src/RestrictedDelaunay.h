@@ -129,6 +129,8 @@ public:
   /// all cores). The state computed is the same whatever the count.
   void setThreads(int threads);
   int threads() const { return Pool.threads(); }
+  /// The threads of the update's loops, for other read-only loops over the mesh.
+  const WorkerPool& pool() const { return Pool; }
 
   Delaunay& triangulation() { return Tr; }
   const Delaunay& triangulation() const { return Tr; }

@@ -1,6 +1,7 @@
 #include "VertexProjection.h"
 
 #include "RestrictedDelaunay.h"
+#include "StarWalk.h"
 #include "isotet/InputComplex.h"
 #include "isotet/SurfaceOracle.h"
 
@@ -26,8 +27,11 @@ VertexSupport VertexProjection::supportOf(VertexHandle v, const std::vector<Cell
   const Delaunay& tr = Rdt.triangulation();
   if (info.restrictedEdges > 0)
   {
-    std::vector<VertexHandle> adjacent;
-    tr.finite_adjacent_vertices(v, std::back_inserter(adjacent));
+    // From the star, not finite_adjacent_vertices (same order): the optimizer plans its
+    // moves in parallel, and CGAL's walk marks the vertices it meets.
+    thread_local StarWalk walk;
+    thread_local std::vector<VertexHandle> adjacent;
+    walk.adjacentVertices(tr, v, star, adjacent);
     int crease = -1;
     for (VertexHandle u : adjacent)
       if (const EdgeRecord* e = Rdt.restrictedEdge(v, u))

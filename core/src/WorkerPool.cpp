@@ -10,6 +10,8 @@ namespace {
 /// Below this many items (an optimizer move's star) threads cost more than they save.
 constexpr std::size_t MinParallelItems = 256;
 constexpr std::size_t Grain = 32;
+/// The same for items of tens of microseconds each.
+constexpr std::size_t MinParallelHeavyItems = 32;
 } // namespace
 
 struct WorkerPool::Arena
@@ -36,14 +38,25 @@ bool WorkerPool::parallel(std::size_t n) const { return Impl && n >= MinParallel
 
 void WorkerPool::forEach(std::size_t n, const std::function<void(std::size_t)>& f) const
 {
-  if (!parallel(n))
+  run(n, f, parallel(n), Grain);
+}
+
+void WorkerPool::forEachHeavy(std::size_t n, const std::function<void(std::size_t)>& f, std::size_t grain) const
+{
+  run(n, f, Impl && n >= MinParallelHeavyItems, grain);
+}
+
+void WorkerPool::run(std::size_t n, const std::function<void(std::size_t)>& f, bool inParallel,
+                     std::size_t grain) const
+{
+  if (!inParallel)
   {
     for (std::size_t i = 0; i < n; ++i)
       f(i);
     return;
   }
   Impl->arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, Grain), [&](const tbb::blocked_range<std::size_t>& r) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain), [&](const tbb::blocked_range<std::size_t>& r) {
       for (std::size_t i = r.begin(); i != r.end(); ++i)
         f(i);
     });

@@ -23,8 +23,12 @@ public:
   void forEach(std::size_t n, const std::function<void(std::size_t)>& f) const;
   /// Whether forEach(n, ...) would use more than one thread.
   bool parallel(std::size_t n) const;
+  /// f(i) for i in [0, n), for items that each cost tens of microseconds (an optimizer
+  /// plan): in parallel from a few dozen items, in chunks of `grain`.
+  void forEachHeavy(std::size_t n, const std::function<void(std::size_t)>& f, std::size_t grain = 2) const;
 
 private:
+  void run(std::size_t n, const std::function<void(std::size_t)>& f, bool inParallel, std::size_t grain) const;
   struct Arena;
   int Threads = 1;
   std::unique_ptr<Arena> Impl; ///< TBB's, kept out of the header (tests include it)
