@@ -1,6 +1,9 @@
 // relocateVertex against CGAL's move_if_no_collision: the same moves on two copies of a
 // triangulation must leave the same cells, report the same new cells and keep the data
 // structure valid, also on a grid where nearly every move meets cospherical points.
+// StarWalk against CGAL's incident_cells and finite_adjacent_vertices: the same lists in
+// the same order (the optimizer's sums over a star must round alike).
+#include "../../core/src/StarWalk.h"
 #include "../../core/src/VertexRelocation.h"
 
 #include <gtest/gtest.h>
@@ -160,4 +163,30 @@ TEST(VertexRelocation, AHullVertexMovesAsCgalMovesIt)
       return;
   }
   twins.expectSame();
+}
+
+TEST(StarWalk, ListsTheStarAndTheAdjacentVerticesInCgalsOrder)
+{
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> unit(0, 1);
+  Delaunay tr;
+  for (int i = 0; i < 3000; ++i)
+    tr.insert(Point(unit(random), unit(random), unit(random)))->info().id = i;
+  StarWalk walk;
+  std::vector<CellHandle> ours, cgal;
+  std::vector<VertexHandle> ourAdjacent, cgalAdjacent;
+  size_t longest = 0;
+  for (auto v = tr.finite_vertices_begin(); v != tr.finite_vertices_end(); ++v)
+  {
+    walk.incidentCells(v, ours);
+    cgal.clear();
+    tr.incident_cells(v, std::back_inserter(cgal));
+    ASSERT_EQ(ours, cgal) << "vertex " << v->info().id;
+    walk.adjacentVertices(tr, v, ours, ourAdjacent);
+    cgalAdjacent.clear();
+    tr.finite_adjacent_vertices(v, std::back_inserter(cgalAdjacent));
+    ASSERT_EQ(ourAdjacent, cgalAdjacent) << "vertex " << v->info().id;
+    longest = std::max(longest, ours.size());
+  }
+  EXPECT_GT(longest, 64u); // the visited set grew past its first size (hull vertices have long stars)
 }
