@@ -1,6 +1,7 @@
 // Data-parallel loops for the restricted Delaunay update (paper 2.4's per-element
-// oracle work). Each index writes only its own result, so a loop's outcome does not
-// depend on how many threads ran it: meshes are the same with 1 thread or many.
+// oracle work) and the optimizer's plans (paper 2.5, one per vertex of a pass). Each
+// index writes only its own result, so a loop's outcome does not depend on how many
+// threads ran it: meshes are the same with 1 thread or many.
 #pragma once
 
 #include <cstddef>
