@@ -64,10 +64,11 @@ private:
             break;
           }
   }
-  int Bits = 5;
+  int Bits = 5; ///< Slots has 2^Bits entries
   size_t Count = 0;
   unsigned Generation = 1;
-  std::vector<std::pair<const void*, unsigned>> Slots = std::vector<std::pair<const void*, unsigned>>(32, {nullptr, 0});
+  std::vector<std::pair<const void*, unsigned>> Slots =
+    std::vector<std::pair<const void*, unsigned>>(size_t(1) << Bits, {nullptr, 0});
 };
 
 /// Walks around one vertex at a time, with scratch of its own: one per thread (a member
