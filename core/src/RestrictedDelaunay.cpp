@@ -1,4 +1,6 @@
 #include "RestrictedDelaunay.h"
+
+#include "KeySort.h"
 #include "VertexRelocation.h"
 
 #include "RobustCircumcenter.h"
@@ -439,7 +441,7 @@ void RestrictedDelaunay::recomputeFacetsAndEdges(const std::vector<CellHandle>& 
                              static_cast<std::uint32_t>(6 * k + e)});
     }
   }
-  std::sort(occurrences.begin(), occurrences.end());
+  sortByKeyThenPosition(occurrences, Scratch.sortBuffer);
   std::vector<std::pair<EdgeKey, Edge>>& dirty = Scratch.dirty;
   dirty.clear();
   dirty.reserve(occurrences.size() / 3);

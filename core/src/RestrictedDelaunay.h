@@ -222,7 +222,7 @@ private:
   struct UpdateBuffers
   {
     std::vector<Facet> facets;
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> occurrences;
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> occurrences, sortBuffer;
     std::vector<VertexHandle> corners;
     std::vector<std::pair<EdgeKey, Edge>> dirty;
     std::vector<EdgeRecord> records;

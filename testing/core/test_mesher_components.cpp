@@ -1,6 +1,8 @@
 // The mesher's CGAL-free components: criteria resolution (paper 2.2), patch / crease
-// membership for the topology criterion (2.4), initial samples (2.3).
+// membership for the topology criterion (2.4), initial samples (2.3), and the key sort
+// of the restricted update.
 #include "../../core/src/InitialSamples.h"
+#include "../../core/src/KeySort.h"
 #include "../../core/src/PscMembership.h"
 #include "../../core/src/RefinementCriteria.h"
 #include "../../core/src/RobustCircumcenter.h"
@@ -12,6 +14,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <random>
 #include <set>
 #include <stdexcept>
 
@@ -173,4 +176,32 @@ TEST(MesherComponents, CircumcenterOfANearlyFlatCellIsEquidistantFromItsVertices
   };
   EXPECT_GT(spread(CGAL::circumcenter(p, q, r, s)), 1e-6) << "the floating-point construction is off here";
   EXPECT_LT(spread(isotet::detail::robustCircumcenter(p, q, r, s)), 1e-9);
+}
+
+TEST(MesherComponents, TheKeySortOrdersAsStdSortDoes)
+{
+  // The restricted update's edge keys: two vertex ids packed with their sign bits
+  // flipped, many repeated (an edge is met from each of its cells), positions rising.
+  // Sizes on both sides of the radix threshold, and ids past one 11-bit digit.
+  std::mt19937 random(5);
+  for (const std::size_t size : {10u, 2047u, 2048u, 30000u})
+    for (const int idBits : {6, 20})
+    {
+      std::uniform_int_distribution<std::uint32_t> id(0, (1u << idBits) - 1);
+      std::vector<detail::KeyedPosition> pairs;
+      for (std::uint32_t k = 0; k < size; ++k)
+      {
+        const std::uint32_t a = id(random), b = id(random);
+        pairs.push_back({(std::uint64_t(a ^ 0x80000000u) << 32) | (b ^ 0x80000000u), k});
+      }
+      std::vector<detail::KeyedPosition> expected = pairs, scratch;
+      std::sort(expected.begin(), expected.end());
+      detail::sortByKeyThenPosition(pairs, scratch);
+      EXPECT_TRUE(pairs == expected) << size << " pairs, ids of " << idBits << " bits";
+      EXPECT_LT(std::adjacent_find(expected.begin(), expected.end(),
+                                   [](const auto& x, const auto& y) { return x.first != y.first; }) -
+                  expected.begin(),
+                static_cast<long>(size))
+        << "no two keys differ: nothing was sorted";
+    }
 }
