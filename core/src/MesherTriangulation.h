@@ -67,6 +67,9 @@ struct CellInfo
   unsigned badnessToken = 0; ///< criteria the cached tet badness is for (0: none); reset on recompute
   double badness = 0;
   std::array<FacetRecord, 4> facets;
+  /// While the crease edges wait (RestrictedDelaunay::deferCreaseEdges): the last move
+  /// that made or rewrote this cell, and the cell's place in that move's cells.
+  unsigned edgeMove = 0, edgeMoveOrder = 0;
 };
 
 /// Vertex and cell bases carrying the infos above and a time stamp. With time stamps,

@@ -370,6 +370,9 @@ PassReport MeshOptimizer::pass(const ResolvedCriteria& criteria, bool betweenBat
     else
       vertices[k]->info().locked = true;
   }
+  // The crease edges of the moves' cells are computed once, after the last move: no
+  // judgement below reads them.
+  Rdt.deferCreaseEdges();
   for (const Move& m : moves)
   {
     const VertexHandle v = m.vertex;
@@ -412,6 +415,7 @@ PassReport MeshOptimizer::pass(const ResolvedCriteria& criteria, bool betweenBat
     report.largestMove = std::max(report.largestMove, m.relative);
     unlockAfterMove(v);
   }
+  Rdt.updateDeferredCreaseEdges();
   return report;
 }
 

@@ -411,7 +411,62 @@ void RestrictedDelaunay::recomputeFacetsAndEdges(const std::vector<CellHandle>& 
     return;
 
   raiseStarRadii(fresh);
+  if (DeferringEdges)
+  {
+    ++EdgeMoves;
+    for (size_t k = 0; k < fresh.size(); ++k)
+    {
+      fresh[k]->info().edgeMove = EdgeMoves;
+      fresh[k]->info().edgeMoveOrder = static_cast<unsigned>(k);
+      EdgesPending.push_back({fresh[k], fresh[k]->time_stamp()});
+    }
+    return;
+  }
+  updateCreaseEdges(fresh);
+}
 
+void RestrictedDelaunay::deferCreaseEdges()
+{
+  if (DeferringEdges)
+    throw std::logic_error("RestrictedDelaunay::deferCreaseEdges while already deferring");
+  DeferringEdges = true;
+  EdgesPending.clear();
+  FirstDeferredMove = EdgeMoves + 1;
+}
+
+void RestrictedDelaunay::updateDeferredCreaseEdges()
+{
+  if (!DeferringEdges)
+    throw std::logic_error("RestrictedDelaunay::updateDeferredCreaseEdges without deferCreaseEdges");
+  if (Trial)
+    throw std::logic_error("RestrictedDelaunay::updateDeferredCreaseEdges during a trial move");
+  DeferringEdges = false;
+  // The cells made since that are still alive, each once. They cover every cell made
+  // and destroyed in between, so their edges are all the edges whose Voronoi faces
+  // changed, and their vertices the ends of every edge that went.
+  std::vector<CellHandle> cells;
+  cells.reserve(EdgesPending.size());
+  const auto& container = Tr.tds().cells();
+  for (const auto& [c, stamp] : EdgesPending)
+    if (container.is_used(c) && c->time_stamp() == stamp)
+      cells.push_back(c);
+  EdgesPending.clear();
+  std::sort(cells.begin(), cells.end());
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+  // The last move first, each move's cells in its order: an edge is then met first in
+  // the cell that the last move around it would have circulated it from, and its crease
+  // point comes out to the bit as that move would have left it (the point of a fan
+  // triangle through the first cell's circumcenter).
+  std::sort(cells.begin(), cells.end(), [](CellHandle a, CellHandle b) {
+    const CellInfo &x = a->info(), &y = b->info();
+    return x.edgeMove != y.edgeMove ? x.edgeMove > y.edgeMove : x.edgeMoveOrder < y.edgeMoveOrder;
+  });
+  if (!cells.empty() && DistanceToCreases.hasCreases())
+    updateCreaseEdges(cells);
+}
+
+void RestrictedDelaunay::updateCreaseEdges(const std::vector<CellHandle>& fresh)
+{
   // A Voronoi face changes only when one of the edge's incident cells is new, so the
   // new cells' edges are the dirty ones. Any edge may be restricted (a surface vertex
   // next to a crease often owns part of it); the star radii and dualCreaseHit rule most
@@ -870,10 +925,14 @@ void RestrictedDelaunay::restoreTrialCells(const TrialState& trial)
       }
   }
   forgetMeshTetFlags(cells);
+  // A saved cell that was waiting for its crease edges comes back waiting, in the
+  // place of the move that made it (its record says which).
   for (size_t k = 0; k < saved.size(); ++k)
   {
     const CellHandle c = cells[k];
     c->info() = saved[k].info;
+    if (DeferringEdges && c->info().edgeMove >= FirstDeferredMove)
+      EdgesPending.push_back({c, c->time_stamp()});
     // A neighbour outside the region holds the same facet: the trial overwrote its copy.
     for (int i = 0; i < 4; ++i)
     {

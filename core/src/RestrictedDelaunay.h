@@ -109,6 +109,18 @@ public:
   /// cellsDestroyedByMove gives them, records intact).
   int subdomainAfterMove(VertexHandle moved, const std::array<VertexHandle, 4>& vertices,
                          const std::array<Point, 4>& points, const std::vector<CellHandle>& region) const;
+  /// Leaves the crease edges of the cells that moves make out of their records until
+  /// updateDeferredCreaseEdges(), which computes them at once for the cells then alive:
+  /// an optimizer pass moves clustered vertices, and a third of the cells its moves make
+  /// are gone again by its end. Meanwhile restrictedEdges() and the vertices' counts of
+  /// restricted edges are those of before (the pass's plans read them before any move),
+  /// and trial moves leave the edges alone. Not for the perturbation, whose trials judge
+  /// the edges.
+  void deferCreaseEdges();
+  /// Brings the crease edges up to date after deferCreaseEdges(): the records are those
+  /// the moves would have left one by one.
+  void updateDeferredCreaseEdges();
+  bool deferringCreaseEdges() const { return DeferringEdges; }
   /// Takes the last trial move back.
   void undoTrialMove();
   /// Keeps the last trial move.
@@ -206,6 +218,9 @@ private:
   /// The edge's dual face surely misses every crease, by its endpoints' star radii.
   bool creaseOutOfReach(const Edge& e) const;
   void countIncident(const EdgeRecord& e, int change);
+  /// recomputeFacetsAndEdges' edge part: the crease edges of the fresh cells, and those
+  /// that went, between their vertices.
+  void updateCreaseEdges(const std::vector<CellHandle>& fresh);
   /// Stores a restricted edge's record (new or changed).
   void keepEdge(const EdgeKey& key, const EdgeRecord& record);
   std::map<EdgeKey, EdgeRecord>::iterator forget(std::map<EdgeKey, EdgeRecord>::iterator it);
@@ -230,6 +245,12 @@ private:
   };
   UpdateBuffers Scratch;
   std::vector<VertexHandle> Pending; ///< inserted or invalidated since the last update()
+  bool DeferringEdges = false;
+  unsigned EdgeMoves = 0;         ///< moves whose edges were deferred, ever (CellInfo::edgeMove)
+  unsigned FirstDeferredMove = 1; ///< the first of them since deferCreaseEdges()
+  /// Cells made while deferring, with their time stamps (a slot reused by a later cell
+  /// has another): see deferCreaseEdges.
+  std::vector<std::pair<CellHandle, std::size_t>> EdgesPending;
   size_t NotedInsertions = 0;        ///< insertions among them
   size_t KnownVertices = 0;          ///< vertex count at the last update(); 0: never updated
   WorkerPool Pool;                   ///< one thread until setThreads

@@ -529,6 +529,65 @@ TEST(TrialMoves, AStagedTrialsFacetsAroundItsVertexAreTheOnesItsRecordsGet)
   EXPECT_EQ(compareWithFreshComputation(m).total(), 0);
 }
 
+/// The crease edges, by key: crease, crease point and endpoints' counts, to the bit.
+std::map<EdgeKey, std::pair<int, std::array<double, 3>>> creaseEdges(const InternalMesh& m)
+{
+  std::map<EdgeKey, std::pair<int, std::array<double, 3>>> edges;
+  for (const auto& [key, e] : m.rdt.restrictedEdges())
+    edges[key] = {e.crease, {e.creasePoint.x(), e.creasePoint.y(), e.creasePoint.z()}};
+  return edges;
+}
+
+TEST(DeferredCreaseEdges, AreTheOnesMovesMadeOneByOneLeave)
+{
+  // An optimizer pass computes the crease edges of its moves' cells once, after its last
+  // move. The records must be those that moves computing them one by one leave, to the
+  // bit (a crease point depends on the cell its edge's face is circulated from), through
+  // moves set in place, moves that re-triangulate, and kept and undone trials.
+  InternalMesh eager(shapes::cylinder(0.5, 2.0, 32, 8), 300, 0.3, 1, cylinderCriteria());
+  InternalMesh deferred(shapes::cylinder(0.5, 2.0, 32, 8), 300, 0.3, 1, cylinderCriteria());
+  const PscMembership eagerMembership(eager.complex), deferredMembership(deferred.complex);
+  refineInBatches(eager, eagerMembership, 6, 1);
+  refineInBatches(deferred, deferredMembership, 6, 1);
+  ASSERT_EQ(creaseEdges(eager), creaseEdges(deferred)) << "the two meshes should start alike";
+  ASSERT_FALSE(creaseEdges(eager).empty());
+
+  auto makeMoves = [](InternalMesh& m) {
+    int kept = 0;
+    const auto moves = someMoves(m, 300, 31);
+    for (size_t k = 0; k < moves.size(); ++k)
+    {
+      const auto& [v, p] = moves[k];
+      if (k % 3 == 0)
+        m.rdt.moveVertex(v, p, v->info().kind, v->info().index);
+      else if (m.rdt.trialMove(v, p, v->info().kind, v->info().index, m.rdt.cellsDestroyedByMove(v, p), nullptr))
+      {
+        if (k % 3 == 1)
+        {
+          m.rdt.keepTrialMove();
+          ++kept;
+        }
+        else
+          m.rdt.undoTrialMove();
+      }
+    }
+    return kept;
+  };
+  const auto before = creaseEdges(deferred);
+  EXPECT_GT(makeMoves(eager), 50);
+  deferred.rdt.deferCreaseEdges();
+  makeMoves(deferred);
+  EXPECT_EQ(creaseEdges(deferred), before) << "the edges should wait";
+  deferred.rdt.updateDeferredCreaseEdges();
+
+  EXPECT_NE(creaseEdges(eager), before) << "the moves should change crease edges, or the comparison tests nothing";
+  EXPECT_TRUE(creaseEdges(deferred) == creaseEdges(eager));
+  for (auto v = deferred.tr.finite_vertices_begin(), u = eager.tr.finite_vertices_begin();
+       v != deferred.tr.finite_vertices_end(); ++v, ++u)
+    EXPECT_EQ(v->info().restrictedEdges, u->info().restrictedEdges) << "vertex " << v->info().id;
+  EXPECT_EQ(compareWithFreshComputation(deferred).total(), 0);
+}
+
 TEST(Threads, TheSameSeedGivesTheSameMeshWithOneAndTwoThreads)
 {
   const InputComplex complex = InputComplex::build(shapes::cylinder(0.5, 2.0, 32, 8));
