@@ -443,12 +443,14 @@ void RestrictedDelaunay::updateDeferredCreaseEdges()
   DeferringEdges = false;
   // The cells made since that are still alive, each once. They cover every cell made
   // and destroyed in between, so their edges are all the edges whose Voronoi faces
-  // changed, and their vertices the ends of every edge that went.
+  // changed, and their vertices the ends of every edge that went. A cell an undone
+  // trial rewrote in place is back as it was before: unless a kept move made it, its
+  // edges did not change (and recomputing them from another cell could change a bit).
   std::vector<CellHandle> cells;
   cells.reserve(EdgesPending.size());
   const auto& container = Tr.tds().cells();
   for (const auto& [c, stamp] : EdgesPending)
-    if (container.is_used(c) && c->time_stamp() == stamp)
+    if (container.is_used(c) && c->time_stamp() == stamp && c->info().edgeMove >= FirstDeferredMove)
       cells.push_back(c);
   EdgesPending.clear();
   std::sort(cells.begin(), cells.end());

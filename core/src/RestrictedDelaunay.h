@@ -245,15 +245,15 @@ private:
   };
   UpdateBuffers Scratch;
   std::vector<VertexHandle> Pending; ///< inserted or invalidated since the last update()
+  size_t NotedInsertions = 0;        ///< insertions among them
+  size_t KnownVertices = 0;          ///< vertex count at the last update(); 0: never updated
+  WorkerPool Pool;                   ///< one thread until setThreads
   bool DeferringEdges = false;
   unsigned EdgeMoves = 0;         ///< moves whose edges were deferred, ever (CellInfo::edgeMove)
   unsigned FirstDeferredMove = 1; ///< the first of them since deferCreaseEdges()
   /// Cells made while deferring, with their time stamps (a slot reused by a later cell
   /// has another): see deferCreaseEdges.
   std::vector<std::pair<CellHandle, std::size_t>> EdgesPending;
-  size_t NotedInsertions = 0;        ///< insertions among them
-  size_t KnownVertices = 0;          ///< vertex count at the last update(); 0: never updated
-  WorkerPool Pool;                   ///< one thread until setThreads
   /// A trial move's undo information: the cells it destroys (or, set in place, rewrites)
   /// as they were, with their vertices in order, their neighbours and their records; the
   /// cells it created; and the crease edges its update changed, oldest first (no value:
