@@ -120,7 +120,6 @@ public:
   /// Brings the crease edges up to date after deferCreaseEdges(): the records are those
   /// the moves would have left one by one.
   void updateDeferredCreaseEdges();
-  bool deferringCreaseEdges() const { return DeferringEdges; }
   /// Takes the last trial move back.
   void undoTrialMove();
   /// Keeps the last trial move.
