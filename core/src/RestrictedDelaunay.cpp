@@ -1,6 +1,4 @@
 #include "RestrictedDelaunay.h"
-
-#include "KeySort.h"
 #include "VertexRelocation.h"
 
 #include "RobustCircumcenter.h"
@@ -453,17 +451,22 @@ void RestrictedDelaunay::updateDeferredCreaseEdges()
     if (container.is_used(c) && c->time_stamp() == stamp && c->info().edgeMove >= FirstDeferredMove)
       cells.push_back(c);
   EdgesPending.clear();
-  std::sort(cells.begin(), cells.end());
-  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
   // The last move first, each move's cells in its order: an edge is then met first in
   // the cell that the last move around it would have circulated it from, and its crease
   // point comes out to the bit as that move would have left it (the point of a fan
-  // triangle through the first cell's circumcenter).
+  // triangle through the first cell's circumcenter). The time stamp settles the rest, so
+  // that a cell noted twice sorts next to itself.
   std::sort(cells.begin(), cells.end(), [](CellHandle a, CellHandle b) {
     const CellInfo &x = a->info(), &y = b->info();
-    return x.edgeMove != y.edgeMove ? x.edgeMove > y.edgeMove : x.edgeMoveOrder < y.edgeMoveOrder;
+    if (x.edgeMove != y.edgeMove)
+      return x.edgeMove > y.edgeMove;
+    if (x.edgeMoveOrder != y.edgeMoveOrder)
+      return x.edgeMoveOrder < y.edgeMoveOrder;
+    return a->time_stamp() < b->time_stamp();
   });
-  if (!cells.empty() && DistanceToCreases.hasCreases())
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+  // Only a mesh with creases notes cells (recomputeFacetsAndEdges returns before).
+  if (!cells.empty())
     updateCreaseEdges(cells);
 }
 

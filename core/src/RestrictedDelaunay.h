@@ -5,6 +5,7 @@
 #pragma once
 
 #include "CreaseDistance.h"
+#include "KeySort.h"
 #include "MesherTriangulation.h"
 #include "WorkerPool.h"
 
@@ -236,7 +237,7 @@ private:
   struct UpdateBuffers
   {
     std::vector<Facet> facets;
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> occurrences, sortBuffer;
+    std::vector<KeyedPosition> occurrences, sortBuffer; ///< {packed edge key, fresh cell * 6 + edge}
     std::vector<VertexHandle> corners;
     std::vector<std::pair<EdgeKey, Edge>> dirty;
     std::vector<EdgeRecord> records;

@@ -529,7 +529,7 @@ TEST(TrialMoves, AStagedTrialsFacetsAroundItsVertexAreTheOnesItsRecordsGet)
   EXPECT_EQ(compareWithFreshComputation(m).total(), 0);
 }
 
-/// The crease edges, by key: crease, crease point and endpoints' counts, to the bit.
+/// The crease edges, by key: crease and crease point, to the bit.
 std::map<EdgeKey, std::pair<int, std::array<double, 3>>> creaseEdges(const InternalMesh& m)
 {
   std::map<EdgeKey, std::pair<int, std::array<double, 3>>> edges;
