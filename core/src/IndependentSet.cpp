@@ -1,5 +1,6 @@
 #include "IndependentSet.h"
 
+#include "CachedSphere.h"
 #include "RestrictedDelaunay.h"
 
 #include <CGAL/Spatial_sort_traits_adapter_3.h>
@@ -56,7 +57,10 @@ bool SteinerPlacement::conflictsFrom(const Point& p, CellHandle start, std::vect
       if (n->info().walkStamp == Walk)
         continue;
       n->info().walkStamp = Walk;
-      if (tr.side_of_sphere(n, p, true) != CGAL::ON_BOUNDED_SIDE)
+      // The cached sphere answers most tests from the cell record; the exact
+      // predicate the rest (its band, and infinite or flat cells), as CGAL would.
+      const int side = cachedSideOfSphere(n->info(), p);
+      if (side > 0 || (side == 0 && tr.side_of_sphere(n, p, true) != CGAL::ON_BOUNDED_SIDE))
         continue;
       if (claimed != 0 && n->info().regionStamp == claimed)
         return false;

@@ -52,6 +52,10 @@ struct FacetRecord
   Point surfacePoint;      ///< farthest intersection from the facet's circumcenter
 };
 
+/// sphereSlackExp of a cell whose cached sphere answers nothing (infinite, flat, or not
+/// computed): its conflict tests go to the exact predicate.
+constexpr signed char NoSphereCertificate = 127;
+
 /// Cached restricted state of a cell. A freshly created cell has valid == false: CGAL
 /// creates new cells for every insertion, which is how the update finds what changed.
 struct CellInfo
@@ -62,9 +66,13 @@ struct CellInfo
   unsigned regionStamp = 0; ///< independent-set construction: which batch claimed this cell
   unsigned walkStamp = 0;   ///< conflict walks: which walk visited this cell
   bool valid = false;
+  /// The circumsphere's certified slack, 2^sphereSlackExp (CachedSphere.h), or
+  /// NoSphereCertificate; with sphereRadius2 it fills padding of the record.
+  signed char sphereSlackExp = NoSphereCertificate;
   int subdomain = 0;  ///< sub-domain of the circumcenter (dual Voronoi vertex), 0 outside
   Point circumcenter; ///< cached, as the refinement and later the optimizer ask often
   unsigned badnessToken = 0; ///< criteria the cached tet badness is for (0: none); reset on recompute
+  float sphereRadius2 = 0;   ///< squared distance of the first vertex to the circumcenter, rounded
   double badness = 0;
   std::array<FacetRecord, 4> facets;
   /// While the crease edges wait (RestrictedDelaunay::deferCreaseEdges): the last move

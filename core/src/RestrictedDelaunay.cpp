@@ -1,6 +1,7 @@
 #include "RestrictedDelaunay.h"
 #include "VertexRelocation.h"
 
+#include "CachedSphere.h"
 #include "RobustCircumcenter.h"
 
 #include "isotet/SurfaceOracle.h"
@@ -61,10 +62,13 @@ void RestrictedDelaunay::computeCell(CellHandle c)
   if (Tr.is_infinite(c))
   {
     info.subdomain = 0;
+    info.sphereSlackExp = NoSphereCertificate;
     return;
   }
-  info.circumcenter = robustCircumcenter(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(),
-                                         c->vertex(3)->point());
+  const Point &x0 = c->vertex(0)->point(), &x1 = c->vertex(1)->point(), &x2 = c->vertex(2)->point(),
+              &x3 = c->vertex(3)->point();
+  info.circumcenter = robustCircumcenter(x0, x1, x2, x3);
+  certifySphere(info, x0, x1, x2, x3, info.circumcenter);
   info.subdomain = UnknownSubdomain; // resolveSubdomains decides, after the facets
 }
 

@@ -1,6 +1,7 @@
 // The mesher's CGAL-free components: criteria resolution (paper 2.2), patch / crease
-// membership for the topology criterion (2.4), initial samples (2.3), and the key sort
-// of the restricted update.
+// membership for the topology criterion (2.4), initial samples (2.3), the key sort of
+// the restricted update, and the conflict walk's cached circumspheres.
+#include "../../core/src/CachedSphere.h"
 #include "../../core/src/InitialSamples.h"
 #include "../../core/src/KeySort.h"
 #include "../../core/src/PscMembership.h"
@@ -204,4 +205,86 @@ TEST(MesherComponents, TheKeySortOrdersAsStdSortDoes)
                 static_cast<long>(size))
         << "no two keys differ: nothing was sorted";
     }
+}
+
+TEST(MesherComponents, TheCachedSphereAnswersAsTheExactPredicateWhereverItAnswers)
+{
+  // Cells of four point sets: random, a lattice jittered by a few ulps (near-cospherical
+  // cells), an exact lattice (cospherical cells) and a thin slab (slivers). Queries: the vertices
+  // opposite each facet (the conflict walk's hard cases), points on rays from the
+  // circumcenter at relative distances down to 1e-15 of the sphere, and random points.
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  auto lattice = [&](double jitter) {
+    std::vector<Point> points;
+    for (int i = 0; i < 7; ++i)
+      for (int j = 0; j < 7; ++j)
+        for (int k = 0; k < 7; ++k)
+          points.emplace_back(0.3 * i + jitter * unit(random), 0.3 * j + jitter * unit(random),
+                              0.3 * k + jitter * unit(random));
+    return points;
+  };
+  std::vector<Point> scattered, slab; // the slab's cells are slivers: their spheres are ill-conditioned
+  for (int i = 0; i < 400; ++i)
+  {
+    scattered.emplace_back(unit(random), unit(random), unit(random));
+    slab.emplace_back(unit(random), unit(random), 1e-5 * unit(random));
+  }
+  long wrong = 0, answered = 0;
+  long clear = 0, clearAnswered = 0; // queries 1e-4 of the radius or more off a scattered cell's sphere
+  long near = 0, nearUndecided = 0;  // queries within 1e-12 of the radius
+  // Last, the random cells again with their centres moved by 1e-6 of the radius: the
+  // bound holds for any centre, and this is where its first term does the work.
+  int set = 0;
+  for (const std::vector<Point>& points : {scattered, lattice(1e-13), lattice(0), slab, scattered})
+  {
+    const double offCentre = ++set == 5 ? 1e-6 : 0;
+    Delaunay tr(points.begin(), points.end());
+    for (auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c)
+    {
+      CellInfo& info = c->info();
+      info.valid = true;
+      const Point center = robustCircumcenter(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(),
+                                              c->vertex(3)->point());
+      const double off = offCentre * std::sqrt(CGAL::squared_distance(center, c->vertex(0)->point()));
+      info.circumcenter = Point(center.x() + off * unit(random), center.y() + off * unit(random),
+                                center.z() + off * unit(random));
+      certifySphere(info, c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(),
+                    c->vertex(3)->point(), info.circumcenter);
+    }
+    for (auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c)
+    {
+      std::vector<std::pair<Point, double>> queries; // with their relative distance to the sphere (-1: unknown)
+      for (int i = 0; i < 4; ++i)
+        if (!tr.is_infinite(c->neighbor(i)))
+          queries.emplace_back(c->neighbor(i)->vertex(c->neighbor(i)->index(c))->point(), -1);
+      const Point center = robustCircumcenter(c->vertex(0)->point(), c->vertex(1)->point(),
+                                              c->vertex(2)->point(), c->vertex(3)->point());
+      const double radius = std::sqrt(CGAL::squared_distance(center, c->vertex(0)->point()));
+      for (const double relative : {1e-15, 1e-12, 1e-9, 1e-7, 1e-6, 1e-5, 1e-4, 1e-2, 0.5})
+        for (const double side : {-1.0, 1.0})
+        {
+          Vec3 direction{unit(random), unit(random), unit(random)};
+          direction = (1 / norm(direction)) * direction;
+          const double at = radius * (1 + side * relative);
+          queries.emplace_back(Point(center.x() + at * direction[0], center.y() + at * direction[1],
+                                     center.z() + at * direction[2]),
+                               relative);
+        }
+      for (const auto& [p, relative] : queries)
+      {
+        const int cached = cachedSideOfSphere(c->info(), p);
+        const int exact = tr.side_of_sphere(c, p, true) == CGAL::ON_BOUNDED_SIDE ? -1 : 1;
+        if (cached != 0 && (++answered, cached != exact))
+          ++wrong;
+        if (set == 1 && relative >= 1e-4)
+          ++clear, clearAnswered += cached != 0;
+        if (set < 5 && relative >= 0 && relative <= 1e-12)
+          ++near, nearUndecided += cached == 0;
+      }
+    }
+  }
+  EXPECT_EQ(wrong, 0) << "of " << answered << " answers";
+  EXPECT_GT(clearAnswered, 0.99 * clear) << "the cache leaves clear cases to the exact predicate";
+  EXPECT_EQ(nearUndecided, near) << "the cache answered within rounding of the sphere";
 }
