@@ -41,7 +41,7 @@ double RestrictedDelaunay::surfaceDistance(VertexHandle v) const
   return d;
 }
 
-double RestrictedDelaunay::surfaceFreeRadius(CellHandle c) const
+double RestrictedDelaunay::surfaceFreeRadius(CellHandle c, bool knownOnly) const
 {
   // The surface is at least d(v) from each vertex v, and the circumcenter is R from
   // them all: no surface point is nearer to it than max(d(v)) - R.
@@ -50,7 +50,11 @@ double RestrictedDelaunay::surfaceFreeRadius(CellHandle c) const
   double free = 0;
   for (int i = 0; i < 4; ++i)
     if (c->vertex(i)->info().kind == VertexKind::Interior)
-      free = std::max(free, surfaceDistance(c->vertex(i)) - radius);
+    {
+      const double known = c->vertex(i)->info().surfaceDistance;
+      if (!knownOnly || known >= 0)
+        free = std::max(free, (knownOnly ? known : surfaceDistance(c->vertex(i))) - radius);
+    }
   return free;
 }
 
@@ -151,7 +155,6 @@ void RestrictedDelaunay::computeFacet(CellHandle c, int i)
     const Point& a = v[0]->point();
     const Point& b = v[1]->point();
     const Point& d = v[2]->point();
-    const Vec3 center = toVec(robustCircumcenter(a, b, d));
     std::vector<SurfaceHit> hits;
     const bool cInfinite = Tr.is_infinite(c), nInfinite = Tr.is_infinite(n);
     if (!cInfinite && !nInfinite)
@@ -159,8 +162,12 @@ void RestrictedDelaunay::computeFacet(CellHandle c, int i)
       // Deep inside (or outside), the surface-free balls around both circumcenters
       // cover the dual segment, which then meets nothing: most segments of a move's
       // cells are decided without a query. The margin keeps grazing cases exact.
+      // The cached distances decide first: a new vertex's distance (a closest-point
+      // query) is asked for only when they leave the segment uncovered.
       const Vec3 from = toVec(c->info().circumcenter), to = toVec(n->info().circumcenter);
-      if (surfaceFreeRadius(c) + surfaceFreeRadius(n) <= distance(from, to) * (1 + 1e-6) + 1e-12)
+      const double length = distance(from, to) * (1 + 1e-6) + 1e-12;
+      if (surfaceFreeRadius(c, true) + surfaceFreeRadius(n, true) <= length &&
+          surfaceFreeRadius(c) + surfaceFreeRadius(n) <= length)
         hits = Oracle.segmentIntersections(from, to);
     }
     else
@@ -175,15 +182,20 @@ void RestrictedDelaunay::computeFacet(CellHandle c, int i)
     }
     // Farthest intersection from the facet's circumcenter (= from its plane, as the
     // dual edge is perpendicular to it): the one realizing the approximation error.
+    // Most dual edges meet no surface: no circumcenter needed.
     const SurfaceHit* best = nullptr;
-    double bestDistance = -1;
-    for (const SurfaceHit& h : hits)
+    if (!hits.empty())
     {
-      const double dd = distance(h.point, center);
-      if (dd > bestDistance)
+      const Vec3 center = toVec(robustCircumcenter(a, b, d));
+      double bestDistance = -1;
+      for (const SurfaceHit& h : hits)
       {
-        bestDistance = dd;
-        best = &h;
+        const double dd = distance(h.point, center);
+        if (dd > bestDistance)
+        {
+          bestDistance = dd;
+          best = &h;
+        }
       }
     }
     if (best)
@@ -485,6 +497,10 @@ void RestrictedDelaunay::updateCreaseEdges(const std::vector<CellHandle>& fresh)
   // ties sort like a stable sort of the edges, at a fraction of its cost.
   static constexpr int EdgeEnds[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
   auto ordered = [](int id) { return static_cast<std::uint32_t>(id) ^ 0x80000000u; }; // keeps int order
+  auto unpacked = [](std::uint64_t packed) { // the key back, without loading the cell's vertices again
+    return EdgeKey(static_cast<int>(static_cast<std::uint32_t>(packed >> 32) ^ 0x80000000u),
+                   static_cast<int>(static_cast<std::uint32_t>(packed) ^ 0x80000000u));
+  };
   auto& occurrences = Scratch.occurrences; // {packed key, fresh cell index * 6 + edge index}
   occurrences.clear();
   occurrences.reserve(6 * fresh.size());
@@ -513,9 +529,8 @@ void RestrictedDelaunay::updateCreaseEdges(const std::vector<CellHandle>& fresh)
   {
     if (k > 0 && occurrences[k].first == occurrences[k - 1].first)
       continue;
-    const CellHandle c = fresh[occurrences[k].second / 6];
     const int* ends = EdgeEnds[occurrences[k].second % 6];
-    dirty.emplace_back(edgeKey(c->vertex(ends[0]), c->vertex(ends[1])), Edge(c, ends[0], ends[1]));
+    dirty.emplace_back(unpacked(occurrences[k].first), Edge(fresh[occurrences[k].second / 6], ends[0], ends[1]));
   }
   auto byKey = [](const std::pair<EdgeKey, Edge>& x, const std::pair<EdgeKey, Edge>& y) { return x.first < y.first; };
 

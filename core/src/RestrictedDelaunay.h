@@ -204,7 +204,9 @@ private:
   /// Marks the vertices of the cells as not knowing whether they touch a mesh tet.
   static void forgetMeshTetFlags(const std::vector<CellHandle>& cells);
   /// A radius around the cell's circumcenter that no surface point is inside (0 if none known).
-  double surfaceFreeRadius(CellHandle c) const;
+  /// Radius of a ball around c's circumcenter that meets no surface; with
+  /// `knownOnly`, from the vertices whose distance is cached (a smaller bound, no query).
+  double surfaceFreeRadius(CellHandle c, bool knownOnly = false) const;
   void computeFacet(CellHandle c, int i);
   void resolveSubdomains(const std::vector<CellHandle>& fresh);
   void restrictSeparatingFacets(const std::vector<CellHandle>& fresh);
