@@ -256,6 +256,35 @@ private:
   Out Output;
 };
 
+/// CGAL's all_intersected_primitives(box) (Listing_primitive_traits: the same traversal,
+/// the same exact box-segment test at each leaf, so the same primitives in the same
+/// order), with a test of the segment's own box first: most leaves a Voronoi face's box
+/// reaches are settled by it, without the exact test.
+template <class Tree, class Out>
+class BoxListingTraits
+{
+public:
+  explicit BoxListingTraits(Out out)
+    : Output(out)
+  {
+  }
+  constexpr bool go_further() const { return true; }
+  void intersection(const CGAL::Bbox_3& box, const typename Tree::Primitive& primitive)
+  {
+    const auto& segment = primitive.datum();
+    if (CGAL::do_overlap(box, segment.bbox()) && K().do_intersect_3_object()(box, segment))
+      *Output++ = primitive.id();
+  }
+  template <class Node>
+  bool do_intersect(const CGAL::Bbox_3& box, const Node& node) const
+  {
+    return CGAL::do_overlap(box, node.bbox());
+  }
+
+private:
+  Out Output;
+};
+
 /// Every hit of a linear query (segment or ray) starting at `origin` along `direction`
 /// up to parameter `tEnd` (1 for the segment, infinity for the ray), parameterised so
 /// that point = origin + t direction, sorted and without repeats.
@@ -317,7 +346,8 @@ std::vector<CreaseHit> SurfaceOracle::polygonCreaseIntersections(const std::vect
   for (const Vec3& p : polygon)
     box += toCgal(p).bbox();
   std::vector<SegmentTree::Tree::Primitive_id> near;
-  T->creaseSegments.tree.all_intersected_primitives(box, std::back_inserter(near));
+  BoxListingTraits<SegmentTree::Tree, std::back_insert_iterator<decltype(near)>> listing(std::back_inserter(near));
+  T->creaseSegments.tree.traversal(box, listing);
   if (near.empty())
     return hits;
   // A Voronoi face is convex and planar: a fan of triangles covers it exactly.
