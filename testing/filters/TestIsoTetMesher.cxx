@@ -375,6 +375,73 @@ TEST(IsoTetMesherConversion, NonConvexPolygonsAreEarClippedNotFanned)
   EXPECT_EQ(FieldValue(features, "Creases"), 18);
 }
 
+/// A prism over a planar pentagon of CGAL's double-torus example (Data/data/meshes),
+/// whose reflex corner is nearly straight and next to a short edge: VTK's ear cut
+/// gives it a triangle of the wrong orientation, which folds the cap onto itself.
+vtkSmartPointer<vtkPolyData> PrismOverANearlyConvexPentagon()
+{
+  const double outline[5][3] = { { -2.08027, 1.27659, 2.23891 }, { -1.89394, 0.627623, 2.6022 },
+    { -1.32934, 0.452132, 2.1346 }, { -1.35435, 0.467997, 2.14823 },
+    { -1.90141, 1.221, 2.09078 } };
+  const double normal[3] = { 0.6376764911010776, 0.5074883623210001, 0.5795034553872535 };
+  vtkNew<vtkPoints> points;
+  for (double h : { 0.0, 0.5 })
+    for (const auto& p : outline)
+      points->InsertNextPoint(p[0] + h * normal[0], p[1] + h * normal[1], p[2] + h * normal[2]);
+  vtkNew<vtkCellArray> polys;
+  const vtkIdType bottom[5] = { 4, 3, 2, 1, 0 }; // faces -normal
+  const vtkIdType top[5] = { 5, 6, 7, 8, 9 };
+  polys->InsertNextCell(5, bottom);
+  polys->InsertNextCell(5, top);
+  for (vtkIdType i = 0; i < 5; ++i)
+  {
+    const vtkIdType j = (i + 1) % 5;
+    const vtkIdType side[4] = { i, j, j + 5, i + 5 };
+    polys->InsertNextCell(4, side);
+  }
+  auto prism = vtkSmartPointer<vtkPolyData>::New();
+  prism->SetPoints(points);
+  prism->SetPolys(polys);
+  return prism;
+}
+
+TEST(IsoTetMesherConversion, EachPolygonsTrianglesCoverItWithItsOrientation)
+{
+  // Converted directly: each cap's three triangles must face the cap's way and add up
+  // to its area (a folded triangulation has a triangle facing the other way).
+  using namespace isotet; // Vec3's operators
+  vtkSmartPointer<vtkPolyData> prism = PrismOverANearlyConvexPentagon();
+  isotet_vtk::SurfaceConversionReport report;
+  const isotet::SurfaceInput input =
+    isotet_vtk::SurfaceInputFromPolyData(prism, nullptr, nullptr, 60, report);
+  ASSERT_EQ(input.faces.size(), 2u * 3 + 5 * 2);
+  EXPECT_EQ(report.triangulatedPolygons, 7);
+  auto areaVector = [&](const std::vector<int>& f) {
+    const isotet::Vec3 a = input.points[f[0]], b = input.points[f[1]], c = input.points[f[2]];
+    return 0.5 * isotet::cross(b - a, c - a);
+  };
+  for (int cap = 0; cap < 2; ++cap)
+  {
+    isotet::Vec3 total{ 0, 0, 0 };
+    for (int t = 3 * cap; t < 3 * cap + 3; ++t)
+      total = total + areaVector(input.faces[t]);
+    const isotet::Vec3 capNormal = (1 / isotet::norm(total)) * total;
+    double sum = 0;
+    for (int t = 3 * cap; t < 3 * cap + 3; ++t)
+    {
+      const isotet::Vec3 area = areaVector(input.faces[t]);
+      EXPECT_GT(isotet::dot(area, capNormal), 0) << "cap " << cap << ", triangle " << t << " is flipped";
+      sum += isotet::norm(area);
+    }
+    EXPECT_NEAR(sum, isotet::norm(total), 1e-9) << "cap " << cap << "'s triangles overlap";
+  }
+  // And the filter meshes it.
+  vtkNew<vtkIsoTetMesher> mesher;
+  MessageLog log(mesher);
+  AnalyseOnly(mesher, prism);
+  EXPECT_TRUE(log.Errors.empty()) << MessageLog::Join(log.Errors);
+}
+
 TEST(IsoTetMesherConversion, TriangleStripsAreTriangulatedWithAWarning)
 {
   auto sphere = Sphere();
