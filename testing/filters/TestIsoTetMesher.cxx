@@ -34,6 +34,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -334,30 +335,42 @@ TEST(IsoTetMesherConversion, QuadsAreTriangulatedWithAWarning)
   EXPECT_EQ(FieldValue(features, "Patches"), 6);
 }
 
-/// An L-shaped prism whose caps are single hexagons, listed from a vertex where a
-/// triangle fan would leave the polygon (and overlap the cap's other triangles).
-vtkSmartPointer<vtkPolyData> LPrismWithHexagonCaps()
+/// The prism over a polygon (counterclockwise seen from where `offset` points), swept by
+/// `offset`: its two caps are single polygons, its sides quads.
+vtkSmartPointer<vtkPolyData> PrismOver(const std::vector<std::array<double, 3>>& outline, const double offset[3])
 {
-  const double outline[6][2] = { { 0, 2 }, { 0, 0 }, { 2, 0 }, { 2, 1 }, { 1, 1 }, { 1, 2 } };
+  const auto n = static_cast<vtkIdType>(outline.size());
   vtkNew<vtkPoints> points;
-  for (double z : { 0.0, 1.0 })
-    for (const auto& xy : outline)
-      points->InsertNextPoint(xy[0], xy[1], z);
+  for (double h : { 0.0, 1.0 })
+    for (const auto& p : outline)
+      points->InsertNextPoint(p[0] + h * offset[0], p[1] + h * offset[1], p[2] + h * offset[2]);
   vtkNew<vtkCellArray> polys;
-  const vtkIdType bottom[6] = { 5, 4, 3, 2, 1, 0 }; // clockwise from above: faces -z
-  const vtkIdType top[6] = { 6, 7, 8, 9, 10, 11 };
-  polys->InsertNextCell(6, bottom);
-  polys->InsertNextCell(6, top);
-  for (vtkIdType i = 0; i < 6; ++i)
+  std::vector<vtkIdType> bottom, top; // the bottom cap reversed, to face away from the top
+  for (vtkIdType i = 0; i < n; ++i)
   {
-    const vtkIdType j = (i + 1) % 6;
-    const vtkIdType side[4] = { i, j, j + 6, i + 6 };
+    bottom.push_back(n - 1 - i);
+    top.push_back(n + i);
+  }
+  polys->InsertNextCell(n, bottom.data());
+  polys->InsertNextCell(n, top.data());
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const vtkIdType j = (i + 1) % n;
+    const vtkIdType side[4] = { i, j, j + n, i + n };
     polys->InsertNextCell(4, side);
   }
   auto prism = vtkSmartPointer<vtkPolyData>::New();
   prism->SetPoints(points);
   prism->SetPolys(polys);
   return prism;
+}
+
+/// An L-shaped prism whose caps are single hexagons, listed from a vertex where a
+/// triangle fan would leave the polygon (and overlap the cap's other triangles).
+vtkSmartPointer<vtkPolyData> LPrismWithHexagonCaps()
+{
+  const double up[3] = { 0, 0, 1 };
+  return PrismOver({ { 0, 2, 0 }, { 0, 0, 0 }, { 2, 0, 0 }, { 2, 1, 0 }, { 1, 1, 0 }, { 1, 2, 0 } }, up);
 }
 
 TEST(IsoTetMesherConversion, NonConvexPolygonsAreEarClippedNotFanned)
@@ -380,29 +393,10 @@ TEST(IsoTetMesherConversion, NonConvexPolygonsAreEarClippedNotFanned)
 /// gives it a triangle of the wrong orientation, which folds the cap onto itself.
 vtkSmartPointer<vtkPolyData> PrismOverANearlyConvexPentagon()
 {
-  const double outline[5][3] = { { -2.08027, 1.27659, 2.23891 }, { -1.89394, 0.627623, 2.6022 },
-    { -1.32934, 0.452132, 2.1346 }, { -1.35435, 0.467997, 2.14823 },
-    { -1.90141, 1.221, 2.09078 } };
-  const double normal[3] = { 0.6376764911010776, 0.5074883623210001, 0.5795034553872535 };
-  vtkNew<vtkPoints> points;
-  for (double h : { 0.0, 0.5 })
-    for (const auto& p : outline)
-      points->InsertNextPoint(p[0] + h * normal[0], p[1] + h * normal[1], p[2] + h * normal[2]);
-  vtkNew<vtkCellArray> polys;
-  const vtkIdType bottom[5] = { 4, 3, 2, 1, 0 }; // faces -normal
-  const vtkIdType top[5] = { 5, 6, 7, 8, 9 };
-  polys->InsertNextCell(5, bottom);
-  polys->InsertNextCell(5, top);
-  for (vtkIdType i = 0; i < 5; ++i)
-  {
-    const vtkIdType j = (i + 1) % 5;
-    const vtkIdType side[4] = { i, j, j + 5, i + 5 };
-    polys->InsertNextCell(4, side);
-  }
-  auto prism = vtkSmartPointer<vtkPolyData>::New();
-  prism->SetPoints(points);
-  prism->SetPolys(polys);
-  return prism;
+  const double offset[3] = { 0.5 * 0.6376764911010776, 0.5 * 0.5074883623210001, 0.5 * 0.5795034553872535 };
+  return PrismOver({ { -2.08027, 1.27659, 2.23891 }, { -1.89394, 0.627623, 2.6022 }, { -1.32934, 0.452132, 2.1346 },
+                     { -1.35435, 0.467997, 2.14823 }, { -1.90141, 1.221, 2.09078 } },
+    offset);
 }
 
 TEST(IsoTetMesherConversion, EachPolygonsTrianglesCoverItWithItsOrientation)
