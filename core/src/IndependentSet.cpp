@@ -224,7 +224,28 @@ void IndependentSetBuilder::addTetsByMultipleChoice(const std::vector<BadTet>& t
     SteinerCandidate candidate;
     std::vector<CellHandle> region;
   };
-  std::vector<BadTet> pool = tets;
+  // The draws do not depend on what became of earlier ones: each takes the pool entry
+  // the engine picks, the pool shrinking by one. So a copy of the engine makes them all
+  // first, and each draw's cell and neighbours are fetched from memory while earlier
+  // draws are judged; at a million tets most draws are a few cache misses, then refused
+  // at once. The engine itself is left as the draws made one by one would leave it.
+  const std::vector<BadTet> draws = drawOrder(tets);
+  size_t drawn = 0;
+  auto prefetchAhead = [&] {
+    constexpr size_t CellAhead = 16, NeighboursAhead = 8;
+    if (drawn + CellAhead < draws.size())
+    {
+      const CellHandle c = draws[drawn + CellAhead].cell;
+      __builtin_prefetch(&*c);
+      __builtin_prefetch(&c->info().regionStamp);
+    }
+    if (drawn + NeighboursAhead < draws.size())
+    {
+      const CellHandle c = draws[drawn + NeighboursAhead].cell;
+      for (int i = 0; i < 4; ++i)
+        __builtin_prefetch(&c->neighbor(i)->info().regionStamp);
+    }
+  };
   std::vector<Choice> container;
   int order = 0;
   while (out.size() < capacity)
@@ -233,12 +254,10 @@ void IndependentSetBuilder::addTetsByMultipleChoice(const std::vector<BadTet>& t
     container.erase(std::remove_if(container.begin(), container.end(),
                                    [&](const Choice& ch) { return !isFree(ch.region); }),
                     container.end());
-    while (container.size() < static_cast<size_t>(Choices) && !pool.empty())
+    while (container.size() < static_cast<size_t>(Choices) && drawn < draws.size())
     {
-      const size_t k = std::uniform_int_distribution<size_t>(0, pool.size() - 1)(Random);
-      const BadTet tet = pool[k];
-      pool[k] = pool.back();
-      pool.pop_back();
+      prefetchAhead();
+      const BadTet tet = draws[drawn++];
       // A tet is in conflict with its own circumcenter, so its region holds it and its
       // facet neighbours: when one of them is claimed, skip it without placing.
       bool claimed = tet.cell->info().regionStamp == Stamp;
@@ -257,7 +276,7 @@ void IndependentSetBuilder::addTetsByMultipleChoice(const std::vector<BadTet>& t
         container.push_back(std::move(ch));
     }
     if (container.empty())
-      return;
+      break;
     auto worst = std::max_element(container.begin(), container.end(), [](const Choice& a, const Choice& b) {
       return a.candidate.score != b.candidate.score ? a.candidate.score < b.candidate.score
                                                     : a.candidate.order > b.candidate.order;
@@ -265,6 +284,35 @@ void IndependentSetBuilder::addTetsByMultipleChoice(const std::vector<BadTet>& t
     claim(worst->region, worst->candidate, out);
     container.erase(worst);
   }
+  advanceEngine(tets.size(), drawn);
+}
+
+std::vector<BadTet> IndependentSetBuilder::drawOrder(const std::vector<BadTet>& tets)
+{
+  EngineBeforeDraws = Random;
+  EngineAfterDraws = Random;
+  std::vector<BadTet> pool = tets, order;
+  order.reserve(pool.size());
+  while (!pool.empty())
+  {
+    const size_t k = std::uniform_int_distribution<size_t>(0, pool.size() - 1)(EngineAfterDraws);
+    order.push_back(pool[k]);
+    pool[k] = pool.back();
+    pool.pop_back();
+  }
+  return order;
+}
+
+void IndependentSetBuilder::advanceEngine(size_t poolSize, size_t drawn)
+{
+  if (drawn == poolSize) // every tet drawn, as a batch that is not cut by the vertex budget
+  {
+    Random = EngineAfterDraws;
+    return;
+  }
+  Random = EngineBeforeDraws;
+  for (size_t i = 0; i < drawn; ++i)
+    std::uniform_int_distribution<size_t>(0, poolSize - 1 - i)(Random);
 }
 
 std::vector<SteinerInsertion> IndependentSetBuilder::build(const BadElements& bad, size_t capacity)
