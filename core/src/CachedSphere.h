@@ -44,7 +44,8 @@ inline void certifySphere(CellInfo& info, const Point& x0, const Point& x1, cons
                                     CGAL::squared_distance(x1, x3), CGAL::squared_distance(x2, x3)});
   // The rounded determinant is within a few ulps of |a||b||c| <= L^3 of the true one:
   // above 1e-9 L^3 it is right to a part in 10^6, which the factor 1.01 covers.
-  if (!(det > 1e-9 * longest2 * std::sqrt(longest2)) || !(r2 > 0))
+  // The float radius is right to 2^-24 only in float's normal range, far from its ends.
+  if (!(det > 1e-9 * longest2 * std::sqrt(longest2)) || !(r2 > 1e-30 && r2 < 1e30))
     return;
   const double k = 1.01 * 1.5 * e * (2 * std::sqrt(3.0) * longest2 / det) / std::sqrt(r2) + 0x1p-22;
   if (!(k <= 0x1p-10))
