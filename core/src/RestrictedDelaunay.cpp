@@ -41,7 +41,7 @@ double RestrictedDelaunay::surfaceDistance(VertexHandle v) const
   return d;
 }
 
-double RestrictedDelaunay::surfaceFreeRadius(CellHandle c, bool knownOnly) const
+double RestrictedDelaunay::surfaceFreeRadius(CellHandle c, bool* unknown) const
 {
   // The surface is at least d(v) from each vertex v, and the circumcenter is R from
   // them all: no surface point is nearer to it than max(d(v)) - R.
@@ -52,8 +52,10 @@ double RestrictedDelaunay::surfaceFreeRadius(CellHandle c, bool knownOnly) const
     if (c->vertex(i)->info().kind == VertexKind::Interior)
     {
       const double known = c->vertex(i)->info().surfaceDistance;
-      if (!knownOnly || known >= 0)
-        free = std::max(free, (knownOnly ? known : surfaceDistance(c->vertex(i))) - radius);
+      if (unknown && known < 0)
+        *unknown = true;
+      else
+        free = std::max(free, (unknown ? known : surfaceDistance(c->vertex(i))) - radius);
     }
   return free;
 }
@@ -166,8 +168,11 @@ void RestrictedDelaunay::computeFacet(CellHandle c, int i)
       // query) is asked for only when they leave the segment uncovered.
       const Vec3 from = toVec(c->info().circumcenter), to = toVec(n->info().circumcenter);
       const double length = distance(from, to) * (1 + 1e-6) + 1e-12;
-      if (surfaceFreeRadius(c, true) + surfaceFreeRadius(n, true) <= length &&
-          surfaceFreeRadius(c) + surfaceFreeRadius(n) <= length)
+      bool unknown = false;
+      double free = surfaceFreeRadius(c, &unknown) + surfaceFreeRadius(n, &unknown);
+      if (free <= length && unknown)
+        free = surfaceFreeRadius(c) + surfaceFreeRadius(n);
+      if (free <= length)
         hits = Oracle.segmentIntersections(from, to);
     }
     else

@@ -203,10 +203,10 @@ private:
   void computeCell(CellHandle c);
   /// Marks the vertices of the cells as not knowing whether they touch a mesh tet.
   static void forgetMeshTetFlags(const std::vector<CellHandle>& cells);
-  /// A radius around the cell's circumcenter that no surface point is inside (0 if none known).
-  /// Radius of a ball around c's circumcenter that meets no surface; with
-  /// `knownOnly`, from the vertices whose distance is cached (a smaller bound, no query).
-  double surfaceFreeRadius(CellHandle c, bool knownOnly = false) const;
+  /// A radius around the cell's circumcenter that no surface point is inside (0 if none
+  /// known). With `unknown`, from the cached distances only (no query), and *unknown is
+  /// set when an interior vertex has none (so that the full bound could be larger).
+  double surfaceFreeRadius(CellHandle c, bool* unknown = nullptr) const;
   void computeFacet(CellHandle c, int i);
   void resolveSubdomains(const std::vector<CellHandle>& fresh);
   void restrictSeparatingFacets(const std::vector<CellHandle>& fresh);
