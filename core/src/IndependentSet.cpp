@@ -229,7 +229,9 @@ void IndependentSetBuilder::addTetsByMultipleChoice(const std::vector<BadTet>& t
   // first, and each draw's cell and neighbours are fetched from memory while earlier
   // draws are judged; at a million tets most draws are a few cache misses, then refused
   // at once. The engine itself is left as the draws made one by one would leave it.
-  const std::vector<BadTet> draws = drawOrder(tets);
+  const std::mt19937 engineBefore = Random;
+  std::mt19937 engineAfter = Random;
+  const std::vector<BadTet> draws = drawOrder(tets, engineAfter);
   size_t drawn = 0;
   auto prefetchAhead = [&] {
     constexpr size_t CellAhead = 16, NeighboursAhead = 8;
@@ -284,35 +286,30 @@ void IndependentSetBuilder::addTetsByMultipleChoice(const std::vector<BadTet>& t
     claim(worst->region, worst->candidate, out);
     container.erase(worst);
   }
-  advanceEngine(tets.size(), drawn);
+  // The engine as the draws made one by one leave it: all of them, unless the vertex
+  // budget cut the batch, and then the ones made are replayed.
+  if (drawn == draws.size())
+  {
+    Random = engineAfter;
+    return;
+  }
+  Random = engineBefore;
+  for (size_t i = 0; i < drawn; ++i)
+    std::uniform_int_distribution<size_t>(0, draws.size() - 1 - i)(Random);
 }
 
-std::vector<BadTet> IndependentSetBuilder::drawOrder(const std::vector<BadTet>& tets)
+std::vector<BadTet> IndependentSetBuilder::drawOrder(std::vector<BadTet> pool, std::mt19937& engine)
 {
-  EngineBeforeDraws = Random;
-  EngineAfterDraws = Random;
-  std::vector<BadTet> pool = tets, order;
+  std::vector<BadTet> order;
   order.reserve(pool.size());
   while (!pool.empty())
   {
-    const size_t k = std::uniform_int_distribution<size_t>(0, pool.size() - 1)(EngineAfterDraws);
+    const size_t k = std::uniform_int_distribution<size_t>(0, pool.size() - 1)(engine);
     order.push_back(pool[k]);
     pool[k] = pool.back();
     pool.pop_back();
   }
   return order;
-}
-
-void IndependentSetBuilder::advanceEngine(size_t poolSize, size_t drawn)
-{
-  if (drawn == poolSize) // every tet drawn, as a batch that is not cut by the vertex budget
-  {
-    Random = EngineAfterDraws;
-    return;
-  }
-  Random = EngineBeforeDraws;
-  for (size_t i = 0; i < drawn; ++i)
-    std::uniform_int_distribution<size_t>(0, poolSize - 1 - i)(Random);
 }
 
 std::vector<SteinerInsertion> IndependentSetBuilder::build(const BadElements& bad, size_t capacity)

@@ -83,15 +83,12 @@ private:
   void claim(const std::vector<CellHandle>& region, SteinerCandidate& c, std::vector<SteinerInsertion>& out);
   void addSorted(const std::vector<SteinerCandidate>& sorted, size_t capacity, std::vector<SteinerInsertion>& out);
   void addTetsByMultipleChoice(const std::vector<BadTet>& tets, size_t capacity, std::vector<SteinerInsertion>& out);
-  /// The order in which the multiple choice draws the tets, made by a copy of the engine.
-  std::vector<BadTet> drawOrder(const std::vector<BadTet>& tets);
-  /// Leaves the engine as `drawn` draws one by one from a pool of `poolSize` would.
-  void advanceEngine(size_t poolSize, size_t drawn);
+  /// The order in which the multiple choice draws the tets from `pool` with `engine`.
+  static std::vector<BadTet> drawOrder(std::vector<BadTet> pool, std::mt19937& engine);
 
   const RestrictedDelaunay& Rdt;
   SteinerPlacement Placement;
   std::mt19937& Random;
-  std::mt19937 EngineBeforeDraws, EngineAfterDraws; ///< around drawOrder's draws
   int Choices;
   unsigned Stamp = 0;
 };
