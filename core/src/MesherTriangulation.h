@@ -43,14 +43,25 @@ struct VertexInfo
   signed char meshTet = -1;
 };
 
-/// Restricted state of one facet, stored on both cells that share it.
+/// Update rounds are counted in the 31 bits a facet record keeps of them.
+constexpr unsigned EpochMask = 0x7fffffffu;
+
+/// Restricted state of one facet, stored on both cells that share it. The flag shares a
+/// word with the round, so the record is 32 bytes, not 40: a cell holds four, and the
+/// cells are most of the mesher's memory.
 struct FacetRecord
 {
-  unsigned epoch = 0;      ///< update round that computed it (0: never)
-  bool restricted = false; ///< the dual Voronoi edge meets the surface
+  FacetRecord()
+    : epoch(0)
+    , restricted(false)
+  {
+  }
+  unsigned epoch : 31;     ///< update round that computed it (0: never), within EpochMask
+  unsigned restricted : 1; ///< the dual Voronoi edge meets the surface
   int patch = -1;          ///< patch of the chosen surface point
   Point surfacePoint;      ///< farthest intersection from the facet's circumcenter
 };
+static_assert(sizeof(FacetRecord) == 32, "a facet record packs into 32 bytes");
 
 /// sphereSlackExp of a cell whose cached sphere answers nothing (infinite, flat, or not
 /// computed): its conflict tests go to the exact predicate.

@@ -398,7 +398,7 @@ void RestrictedDelaunay::recompute(const std::vector<CellHandle>& fresh)
 {
   if (fresh.empty())
     return;
-  ++Epoch;
+  beginRound();
   Pool.forEach(fresh.size(), [&](size_t k) { computeCell(fresh[k]); });
   recomputeFacetsAndEdges(fresh);
 }
@@ -795,7 +795,7 @@ void RestrictedDelaunay::computeTrialFacetsAround(const std::vector<CellHandle>&
   Trial->facetsAroundComputed = true;
   if (fresh.empty())
     return;
-  ++Epoch;
+  beginRound();
   for (CellHandle c : fresh)
     computeCell(c);
   // Both sides of a facet through the vertex are cells of its new star, all fresh.

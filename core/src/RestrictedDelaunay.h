@@ -230,7 +230,10 @@ private:
   Delaunay& Tr;
   const SurfaceOracle& Oracle;
   CreaseDistance DistanceToCreases;
+  /// The current update round, as facet records keep it (31 bits, never 0 once begun;
+  /// after 2^31 - 1 rounds it comes round again, as a 32-bit count did after 2^32).
   unsigned Epoch = 0;
+  void beginRound() { Epoch = (Epoch & EpochMask) == EpochMask ? 1 : Epoch + 1; }
   long InPlaceMoves = 0;
   long IncrementalUpdates = 0, ScanningUpdates = 0;
   std::map<EdgeKey, EdgeRecord> Edges;

@@ -163,7 +163,7 @@ RestrictedSnapshot snapshot(const InternalMesh& m)
     {
       key[i] = c->vertex(i)->info().id;
       const FacetRecord& r = c->info().facets[i];
-      facets[key[i]] = {r.restricted, r.patch, {r.surfacePoint.x(), r.surfacePoint.y(), r.surfacePoint.z()}};
+      facets[key[i]] = {r.restricted != 0, r.patch, {r.surfacePoint.x(), r.surfacePoint.y(), r.surfacePoint.z()}};
     }
     std::sort(key.begin(), key.end());
     s.cells[key] = {c->info().subdomain, facets};
