@@ -157,10 +157,9 @@ private:
     {
       // Facets are recomputed each scan: there are few of them (the surface), and a
       // cache would cost every cell four more records' worth of memory.
-      const FacetRecord& r = RestrictedDelaunay::facet(f.first, f.second);
       const auto v = facetVertices(f.first, f.second);
       double error = 0;
-      double s = facetBadness(f.first, f.second, Criteria, &error);
+      double s = facetBadness(Rdt, f.first, f.second, Criteria, &error);
       Facets.push_back({f, v, error});
       if (Criteria.preserveTopology &&
           !PscMembership::shareValue({&patchesOf(Membership, v[0]), &patchesOf(Membership, v[1]), &patchesOf(Membership, v[2])}))
@@ -172,7 +171,8 @@ private:
         s = std::max(s, score::SideConsistency);
       if (s > 1)
       {
-        Result.facets.push_back(candidate(s, r.surfacePoint, VertexKind::Surface, r.patch, f.first, v[0]));
+        const FacetSurfacePoint& hit = Rdt.surfacePoint(f.first, f.second);
+        Result.facets.push_back(candidate(s, hit.point, VertexKind::Surface, hit.patch, f.first, v[0]));
         Result.facets.back().facet = f.second;
       }
     }
@@ -203,8 +203,8 @@ private:
       }
       if (!linkIsOneCycle(link))
       {
-        const FacetRecord& r = RestrictedDelaunay::facet(worst->facet.first, worst->facet.second);
-        Result.facets.push_back(candidate(score::DiskCondition, r.surfacePoint, VertexKind::Surface, r.patch,
+        const FacetSurfacePoint& hit = Rdt.surfacePoint(worst->facet.first, worst->facet.second);
+        Result.facets.push_back(candidate(score::DiskCondition, hit.point, VertexKind::Surface, hit.patch,
                                           worst->facet.first, worst->vertices[0]));
         Result.facets.back().facet = worst->facet.second;
       }
@@ -290,12 +290,13 @@ double tetBadness(const CellHandle& c, const ResolvedCriteria& criteria)
   return s;
 }
 
-double facetBadness(const CellHandle& c, int i, const ResolvedCriteria& criteria, double* error)
+double facetBadness(const RestrictedDelaunay& rdt, const CellHandle& c, int i, const ResolvedCriteria& criteria,
+                    double* error)
 {
   const auto v = facetVertices(c, i);
   const std::array<Vec3, 3> p{toVec(v[0]->point()), toVec(v[1]->point()), toVec(v[2]->point())};
   const Vec3 center = toVec(robustCircumcenter(v[0]->point(), v[1]->point(), v[2]->point()));
-  const Vec3 hit = toVec(c->info().facets[i].surfacePoint);
+  const Vec3 hit = toVec(rdt.surfacePoint(c, i).point);
   const double e = distance(center, hit);
   if (error)
     *error = e;

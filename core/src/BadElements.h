@@ -61,6 +61,7 @@ BadElements findBadElements(const RestrictedDelaunay& rdt, const ResolvedCriteri
 double tetBadness(const CellHandle& c, const ResolvedCriteria& criteria);
 /// Geometric badness of restricted facet (c, i) (size, approximation, shape); its
 /// approximation error (circumcenter to surface point) goes to `error` if given.
-double facetBadness(const CellHandle& c, int i, const ResolvedCriteria& criteria, double* error = nullptr);
+double facetBadness(const RestrictedDelaunay& rdt, const CellHandle& c, int i, const ResolvedCriteria& criteria,
+                    double* error = nullptr);
 
 } // namespace isotet::detail

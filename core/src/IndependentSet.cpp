@@ -82,8 +82,9 @@ const FacetRecord* SteinerPlacement::encroachedFacet(const Point& p, const std::
       const FacetRecord& r = RestrictedDelaunay::facet(c, i);
       if (!r.restricted)
         continue;
-      const double radius2 = CGAL::squared_distance(r.surfacePoint, c->vertex((i + 1) & 3)->point());
-      if (CGAL::squared_distance(p, r.surfacePoint) < radius2 && radius2 > bestRadius2)
+      const Point& hit = Rdt.surfacePoint(r).point;
+      const double radius2 = CGAL::squared_distance(hit, c->vertex((i + 1) & 3)->point());
+      if (CGAL::squared_distance(p, hit) < radius2 && radius2 > bestRadius2)
       {
         bestRadius2 = radius2;
         best = &r;
@@ -149,11 +150,12 @@ bool SteinerPlacement::place(SteinerCandidate& c, std::vector<CellHandle>& regio
     int facetIndex = 0;
     if (const FacetRecord* f = encroachedFacet(c.point, cells, on, facetIndex))
     {
-      c.point = f->surfacePoint;
+      const FacetSurfacePoint& hit = Rdt.surfacePoint(*f);
+      c.point = hit.point;
       c.kind = VertexKind::Surface;
-      c.index = f->patch;
+      c.index = hit.patch;
       c.hint = on;
-      c.radius = std::sqrt(CGAL::squared_distance(f->surfacePoint, on->vertex((facetIndex + 1) & 3)->point()));
+      c.radius = std::sqrt(CGAL::squared_distance(hit.point, on->vertex((facetIndex + 1) & 3)->point()));
       if (!conflicts(c.point, c.hint, cells))
         return false;
     }

@@ -65,7 +65,7 @@ void seedUnreachedPatches(RestrictedDelaunay& rdt, const InputComplex& complex, 
     std::vector<char> reached(complex.patchCount(), 0);
     for (const Facet& f : rdt.restrictedFacets())
     {
-      const int patch = f.first->info().facets[f.second].patch;
+      const int patch = rdt.surfacePoint(f.first, f.second).patch;
       if (patch >= 0 && patch < complex.patchCount())
         reached[patch] = 1;
     }
@@ -312,8 +312,10 @@ bool reportStop(Stop stop, const MeshOptions& options, ProgressMonitor* monitor,
 /// is not positively oriented in world coordinates is left out (counted in `dropped`);
 /// its other two facets, in the same plane, then bound the mesh there. Sliver
 /// perturbation (paper 2.6) removes such tets where it runs.
-TetMesh extractMesh(const Delaunay& tr, const SurfaceOracle& oracle, const Similarity& frame, int& dropped)
+TetMesh extractMesh(const RestrictedDelaunay& rdt, const Similarity& frame, int& dropped)
 {
+  const Delaunay& tr = rdt.triangulation();
+  const SurfaceOracle& oracle = rdt.oracle();
   // Points numbered by vertex id (insertion order, dense): deterministic.
   int idCount = 0;
   for (auto v = tr.finite_vertices_begin(); v != tr.finite_vertices_end(); ++v)
@@ -381,7 +383,7 @@ TetMesh extractMesh(const Delaunay& tr, const SurfaceOracle& oracle, const Simil
       mesh.boundaryTriangles.push_back({index(f[0]), index(f[1]), index(f[2])});
       const FacetRecord& r = c->info().facets[i];
       if (r.restricted)
-        mesh.boundaryPatch.push_back(r.patch);
+        mesh.boundaryPatch.push_back(rdt.surfacePoint(r).patch);
       else
       {
         ++mesh.stats.boundaryFacetsNotRestricted;
@@ -589,7 +591,7 @@ TetMesh meshInCanonicalFrame(const InputComplex& complex, const Criteria& criter
                        " tets with a dihedral angle under " + std::to_string(options.sliverBound) + " degrees");
   }
   rdt.update();
-  TetMesh mesh = extractMesh(tr, oracle, frame, stats.droppedTets);
+  TetMesh mesh = extractMesh(rdt, frame, stats.droppedTets);
   stats.boundaryFacetsNotRestricted = mesh.stats.boundaryFacetsNotRestricted;
   stats.restrictedFacetsInside = mesh.stats.restrictedFacetsInside;
   mesh.stats = stats;

@@ -46,9 +46,11 @@ struct VertexInfo
 /// Update rounds are counted in the 31 bits a facet record keeps of them.
 constexpr unsigned EpochMask = 0x7fffffffu;
 
-/// Restricted state of one facet, stored on both cells that share it. The flag shares a
-/// word with the round, so the record is 32 bytes, not 40: a cell holds four, and the
-/// cells are most of the mesher's memory.
+/// Restricted state of one facet, stored on both cells that share it. The surface point
+/// of a restricted facet lives in RestrictedDelaunay's table (surfacePoint): only a few
+/// percent of the facets are restricted, and a point in each record made every cell 96
+/// bytes larger (the cells are most of the mesher's memory). The flag shares a word
+/// with the round.
 struct FacetRecord
 {
   FacetRecord()
@@ -58,10 +60,9 @@ struct FacetRecord
   }
   unsigned epoch : 31;     ///< update round that computed it (0: never), within EpochMask
   unsigned restricted : 1; ///< the dual Voronoi edge meets the surface
-  int patch = -1;          ///< patch of the chosen surface point
-  Point surfacePoint;      ///< farthest intersection from the facet's circumcenter
+  int surface = -1;        ///< when restricted: its entry in RestrictedDelaunay's surface points
 };
-static_assert(sizeof(FacetRecord) == 32, "a facet record packs into 32 bytes");
+static_assert(sizeof(FacetRecord) == 8, "a facet record packs into 8 bytes");
 
 /// sphereSlackExp of a cell whose cached sphere answers nothing (infinite, flat, or not
 /// computed): its conflict tests go to the exact predicate.

@@ -206,7 +206,7 @@ int MeshOptimizer::badFacetsAround(VertexHandle v, const ResolvedCriteria& crite
       if (c->vertex(i) == v || !c->info().facets[i].restricted || tr.is_infinite(Facet(c, i)) ||
           (n->has_vertex(v) && n->time_stamp() < c->time_stamp()))
         continue;
-      if (facetBadness(c, i, criteria) > 1)
+      if (facetBadness(Rdt, c, i, criteria) > 1)
         ++bad;
     }
   return bad;

@@ -139,79 +139,106 @@ void RestrictedDelaunay::restrictSeparatingFacets(const std::vector<CellHandle>&
         center = (1.0 / 3.0) * (toVec(v[0]->point()) + toVec(v[1]->point()) + toVec(v[2]->point()));
       const ClosestPoint cp = Oracle.closestOnSurface(center);
       r.restricted = true;
-      r.surfacePoint = toPoint(cp.point);
-      r.patch = cp.feature;
+      r.surface = static_cast<int>(SurfacePoints.size());
+      SurfacePoints.push_back({toPoint(cp.point), cp.feature});
       n->info().facets[n->index(c)] = r;
     }
 }
 
-void RestrictedDelaunay::computeFacet(CellHandle c, int i)
+std::optional<FacetSurfacePoint> RestrictedDelaunay::dualSurfacePoint(CellHandle c, int i) const
 {
+  if (Tr.is_infinite(Facet(c, i)))
+    return std::nullopt;
   const CellHandle n = c->neighbor(i);
-  const int j = n->index(c);
-  FacetRecord r;
-  r.epoch = Epoch;
-  if (!Tr.is_infinite(Facet(c, i)))
+  const auto v = facetVertices(c, i);
+  const Point& a = v[0]->point();
+  const Point& b = v[1]->point();
+  const Point& d = v[2]->point();
+  std::vector<SurfaceHit> hits;
+  const bool cInfinite = Tr.is_infinite(c), nInfinite = Tr.is_infinite(n);
+  if (!cInfinite && !nInfinite)
   {
-    const auto v = facetVertices(c, i);
-    const Point& a = v[0]->point();
-    const Point& b = v[1]->point();
-    const Point& d = v[2]->point();
-    std::vector<SurfaceHit> hits;
-    const bool cInfinite = Tr.is_infinite(c), nInfinite = Tr.is_infinite(n);
-    if (!cInfinite && !nInfinite)
+    // Deep inside (or outside), the surface-free balls around both circumcenters
+    // cover the dual segment, which then meets nothing: most segments of a move's
+    // cells are decided without a query. The margin keeps grazing cases exact.
+    // The cached distances decide first: a new vertex's distance (a closest-point
+    // query) is asked for only when they leave the segment uncovered.
+    const Vec3 from = toVec(c->info().circumcenter), to = toVec(n->info().circumcenter);
+    const double length = distance(from, to) * (1 + 1e-6) + 1e-12;
+    bool unknown = false;
+    double free = surfaceFreeRadius(c, &unknown) + surfaceFreeRadius(n, &unknown);
+    if (free <= length && unknown)
+      free = surfaceFreeRadius(c) + surfaceFreeRadius(n);
+    if (free <= length)
+      hits = Oracle.segmentIntersections(from, to);
+  }
+  else
+  {
+    // On the convex hull the dual is a ray leaving the finite cell through the facet.
+    const CellHandle inside = cInfinite ? n : c;
+    const int opposite = cInfinite ? n->index(c) : i;
+    Vec3 normal = cross(toVec(b) - toVec(a), toVec(d) - toVec(a));
+    if (dot(normal, toVec(inside->vertex(opposite)->point()) - toVec(a)) > 0)
+      normal = -1.0 * normal;
+    hits = Oracle.rayIntersections(toVec(inside->info().circumcenter), normal);
+  }
+  // Farthest intersection from the facet's circumcenter (= from its plane, as the
+  // dual edge is perpendicular to it): the one realizing the approximation error.
+  // Most dual edges meet no surface: no circumcenter needed.
+  if (hits.empty())
+    return std::nullopt;
+  const Vec3 center = toVec(robustCircumcenter(a, b, d));
+  const SurfaceHit* best = nullptr;
+  double bestDistance = -1;
+  for (const SurfaceHit& h : hits)
+  {
+    const double dd = distance(h.point, center);
+    if (dd > bestDistance)
     {
-      // Deep inside (or outside), the surface-free balls around both circumcenters
-      // cover the dual segment, which then meets nothing: most segments of a move's
-      // cells are decided without a query. The margin keeps grazing cases exact.
-      // The cached distances decide first: a new vertex's distance (a closest-point
-      // query) is asked for only when they leave the segment uncovered.
-      const Vec3 from = toVec(c->info().circumcenter), to = toVec(n->info().circumcenter);
-      const double length = distance(from, to) * (1 + 1e-6) + 1e-12;
-      bool unknown = false;
-      double free = surfaceFreeRadius(c, &unknown) + surfaceFreeRadius(n, &unknown);
-      if (free <= length && unknown)
-        free = surfaceFreeRadius(c) + surfaceFreeRadius(n);
-      if (free <= length)
-        hits = Oracle.segmentIntersections(from, to);
-    }
-    else
-    {
-      // On the convex hull the dual is a ray leaving the finite cell through the facet.
-      const CellHandle inside = cInfinite ? n : c;
-      const int opposite = cInfinite ? j : i;
-      Vec3 normal = cross(toVec(b) - toVec(a), toVec(d) - toVec(a));
-      if (dot(normal, toVec(inside->vertex(opposite)->point()) - toVec(a)) > 0)
-        normal = -1.0 * normal;
-      hits = Oracle.rayIntersections(toVec(inside->info().circumcenter), normal);
-    }
-    // Farthest intersection from the facet's circumcenter (= from its plane, as the
-    // dual edge is perpendicular to it): the one realizing the approximation error.
-    // Most dual edges meet no surface: no circumcenter needed.
-    const SurfaceHit* best = nullptr;
-    if (!hits.empty())
-    {
-      const Vec3 center = toVec(robustCircumcenter(a, b, d));
-      double bestDistance = -1;
-      for (const SurfaceHit& h : hits)
-      {
-        const double dd = distance(h.point, center);
-        if (dd > bestDistance)
-        {
-          bestDistance = dd;
-          best = &h;
-        }
-      }
-    }
-    if (best)
-    {
-      r.restricted = true;
-      r.surfacePoint = toPoint(best->point);
-      r.patch = best->patch;
+      bestDistance = dd;
+      best = &h;
     }
   }
+  return FacetSurfacePoint{toPoint(best->point), best->patch};
+}
+
+void RestrictedDelaunay::storeFacet(CellHandle c, int i, const std::optional<FacetSurfacePoint>& hit)
+{
+  FacetRecord r;
+  r.epoch = Epoch;
+  if (hit)
+  {
+    r.restricted = true;
+    r.surface = static_cast<int>(SurfacePoints.size());
+    SurfacePoints.push_back(*hit);
+  }
+  const CellHandle n = c->neighbor(i);
   c->info().facets[i] = r;
-  n->info().facets[j] = r;
+  n->info().facets[n->index(c)] = r;
+}
+
+void RestrictedDelaunay::compactSurfacePoints()
+{
+  if (Trial || SurfacePoints.size() <= 2 * SurfacePointsKept + 4096)
+    return;
+  // Both records of a facet name the same entry: the first one met moves it.
+  std::vector<int> moved(SurfacePoints.size(), -1);
+  std::vector<FacetSurfacePoint> kept;
+  for (auto c = Tr.all_cells_begin(); c != Tr.all_cells_end(); ++c)
+    for (FacetRecord& r : c->info().facets)
+      if (r.restricted)
+      {
+        int& to = moved[r.surface];
+        if (to < 0)
+        {
+          to = static_cast<int>(kept.size());
+          kept.push_back(SurfacePoints[r.surface]);
+        }
+        r.surface = to;
+      }
+  SurfacePoints = std::move(kept);
+  SurfacePointsKept = SurfacePoints.size();
+  ++SurfacePointCompactions;
 }
 
 bool RestrictedDelaunay::dualCreaseHit(const Edge& e, EdgeRecord& out) const
@@ -398,6 +425,7 @@ void RestrictedDelaunay::recompute(const std::vector<CellHandle>& fresh)
 {
   if (fresh.empty())
     return;
+  compactSurfacePoints();
   beginRound();
   Pool.forEach(fresh.size(), [&](size_t k) { computeCell(fresh[k]); });
   recomputeFacetsAndEdges(fresh);
@@ -423,7 +451,11 @@ void RestrictedDelaunay::recomputeFacetsAndEdges(const std::vector<CellHandle>& 
   // A cell has 4 facets and 6 edges: no loop below runs in parallel unless this one could.
   if (Pool.parallel(6 * fresh.size()))
     cacheVertexDistances(fresh, DistanceToCreases.hasCreases());
-  Pool.forEach(facets.size(), [&](size_t k) { computeFacet(facets[k].first, facets[k].second); });
+  std::vector<std::optional<FacetSurfacePoint>>& hits = Scratch.facetHits;
+  hits.assign(facets.size(), std::nullopt);
+  Pool.forEach(facets.size(), [&](size_t k) { hits[k] = dualSurfacePoint(facets[k].first, facets[k].second); });
+  for (size_t k = 0; k < facets.size(); ++k)
+    storeFacet(facets[k].first, facets[k].second, hits[k]);
   resolveSubdomains(fresh);
   restrictSeparatingFacets(fresh);
   if (!DistanceToCreases.hasCreases())
@@ -725,6 +757,7 @@ bool RestrictedDelaunay::trialRelocate(VertexHandle v, const Point& p, VertexKin
   trial->creaseDistance = v->info().creaseDistance;
   trial->surfaceDistance = v->info().surfaceDistance;
   trial->starRadius = v->info().starRadius;
+  trial->surfacePoints = SurfacePoints.size();
   std::vector<CellHandle> cells = region;
   std::sort(cells.begin(), cells.end());
   cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
@@ -806,7 +839,7 @@ void RestrictedDelaunay::computeTrialFacetsAround(const std::vector<CellHandle>&
       continue; // a cell filling the hole v left
     for (int i = 0; i < 4; ++i)
       if (c->vertex(i) != v && claimFacet(c, i))
-        computeFacet(c, i);
+        storeFacet(c, i, dualSurfacePoint(c, i));
   }
 }
 
@@ -904,6 +937,8 @@ void RestrictedDelaunay::undoTrialMove()
   v->info().surfaceDistance = trial->surfaceDistance;
   v->info().starRadius = trial->starRadius;
   restoreTrialCells(*trial);
+  // The records restored name only entries made before the trial.
+  SurfacePoints.resize(trial->surfacePoints);
 }
 
 void RestrictedDelaunay::restoreTrialCells(const TrialState& trial)
@@ -971,7 +1006,11 @@ void RestrictedDelaunay::restoreTrialCells(const TrialState& trial)
   }
 }
 
-void RestrictedDelaunay::keepTrialMove() { Trial.reset(); }
+void RestrictedDelaunay::keepTrialMove()
+{
+  Trial.reset();
+  compactSurfacePoints();
+}
 
 void RestrictedDelaunay::invalidateStar(VertexHandle v)
 {

@@ -33,6 +33,14 @@ struct EdgeRecord
   int crease = -1;
 };
 
+/// Where a restricted facet's dual Voronoi edge meets the surface: the intersection
+/// farthest from the facet's circumcenter (its Steiner point), and that point's patch.
+struct FacetSurfacePoint
+{
+  Point point;
+  int patch = -1;
+};
+
 using EdgeKey = std::pair<int, int>; ///< sorted vertex ids
 
 inline EdgeKey edgeKey(VertexHandle a, VertexHandle b)
@@ -133,6 +141,8 @@ public:
   /// update() calls so far that visited the noted stars only, and that scanned every cell.
   long incrementalUpdates() const { return IncrementalUpdates; }
   long scanningUpdates() const { return ScanningUpdates; }
+  /// Times the table of restricted facets' surface points dropped its unused entries.
+  long surfacePointCompactions() const { return SurfacePointCompactions; }
   /// Marks the cells incident to v for recomputation by the next update() and resets
   /// the vertex's caches; for a caller that changed v's point itself.
   void invalidateStar(VertexHandle v);
@@ -151,6 +161,9 @@ public:
   /// Sub-domain of the cell's circumcenter; 0 for infinite cells. Requires update().
   static int subdomain(CellHandle c) { return c->info().subdomain; }
   static const FacetRecord& facet(CellHandle c, int i) { return c->info().facets[i]; }
+  /// The surface point of a restricted facet (its record says restricted).
+  const FacetSurfacePoint& surfacePoint(const FacetRecord& r) const { return SurfacePoints[r.surface]; }
+  const FacetSurfacePoint& surfacePoint(CellHandle c, int i) const { return surfacePoint(facet(c, i)); }
   static bool isRestrictedTet(CellHandle c) { return c->info().subdomain > 0; }
 
   /// Each restricted facet once, as (cell, index) with the cell of the lower address
@@ -207,7 +220,19 @@ private:
   /// known). With `unknown`, from the cached distances only (no query), and *unknown is
   /// set when an interior vertex has none (so that the full bound could be larger).
   double surfaceFreeRadius(CellHandle c, bool* unknown = nullptr) const;
-  void computeFacet(CellHandle c, int i);
+  /// Where the facet's dual (segment, or ray on the hull) meets the surface, if it does.
+  /// Reads the mesh only (and fills vertices' distance caches): the update runs it on
+  /// every facet at once.
+  std::optional<FacetSurfacePoint> dualSurfacePoint(CellHandle c, int i) const;
+  /// Writes the facet's record on both its cells, its surface point (if any) into the
+  /// table.
+  void storeFacet(CellHandle c, int i, const std::optional<FacetSurfacePoint>& hit);
+  /// Drops the table's entries no record refers to any more, once they outnumber the
+  /// entries kept the last time twice over: moves and insertions rewrite the facets of
+  /// the cells they make, and the entries of the facets they destroyed stay behind.
+  /// Amortized, as a scan of the cells is made only after as many new entries as the
+  /// last one kept. Not during a trial, whose saved records refer to entries.
+  void compactSurfacePoints();
   void resolveSubdomains(const std::vector<CellHandle>& fresh);
   void restrictSeparatingFacets(const std::vector<CellHandle>& fresh);
   /// trialSubdomain's rule, with `knownNear(u, radius)` giving the sub-domain of a cell
@@ -237,11 +262,17 @@ private:
   long InPlaceMoves = 0;
   long IncrementalUpdates = 0, ScanningUpdates = 0;
   std::map<EdgeKey, EdgeRecord> Edges;
+  /// The surface points of restricted facets (FacetRecord::surface), with entries left
+  /// behind by facets that are gone until compactSurfacePoints.
+  std::vector<FacetSurfacePoint> SurfacePoints;
+  size_t SurfacePointsKept = 0; ///< entries the last compaction kept
+  long SurfacePointCompactions = 0;
   /// recomputeFacetsAndEdges' buffers, kept between calls: fresh memory for them every
   /// batch cost a page fault per 4 KiB, 4.6% of refinement's time on fandisk at 2%.
   struct UpdateBuffers
   {
     std::vector<Facet> facets;
+    std::vector<std::optional<FacetSurfacePoint>> facetHits; ///< dualSurfacePoint of each facet
     std::vector<KeyedPosition> occurrences, sortBuffer; ///< {packed edge key, fresh cell * 6 + edge}
     std::vector<VertexHandle> corners;
     std::vector<std::pair<EdgeKey, Edge>> dirty;
@@ -279,6 +310,7 @@ private:
     VertexKind kind;
     int index;
     double creaseDistance, surfaceDistance, starRadius;
+    size_t surfacePoints; ///< entries in SurfacePoints before the trial (all its own come after)
     std::vector<SavedCell> cells; ///< in handle order
     bool inPlace = false;         ///< the point was set in place: the saved handles live on
     std::vector<CellHandle> fresh; ///< the cells the move created (or rewrote)

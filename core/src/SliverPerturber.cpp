@@ -180,7 +180,7 @@ bool SliverPerturber::meetsCriteria(const std::vector<CellHandle>& cells) const
     if (RestrictedDelaunay::isRestrictedTet(c) && tetBadness(c, Criteria) > 1)
       return false;
     for (int i = 0; i < 4; ++i)
-      if (c->info().facets[i].restricted && !tr.is_infinite(Facet(c, i)) && facetBadness(c, i, Criteria) > 1)
+      if (c->info().facets[i].restricted && !tr.is_infinite(Facet(c, i)) && facetBadness(Rdt, c, i, Criteria) > 1)
         return false;
   }
   return true;

@@ -47,8 +47,9 @@ VertexSupport VertexProjection::supportOf(VertexHandle v, const std::vector<Cell
       const FacetRecord& r = c->info().facets[i];
       if (c->vertex(i) == v || !r.restricted)
         continue;
-      if (patch < 0 || (info.kind == VertexKind::Surface && r.patch == info.index))
-        patch = r.patch;
+      const int facetPatch = Rdt.surfacePoint(r).patch;
+      if (patch < 0 || (info.kind == VertexKind::Surface && facetPatch == info.index))
+        patch = facetPatch;
     }
   if (patch >= 0)
     return {VertexKind::Surface, patch};

@@ -79,8 +79,8 @@ struct InternalMesh
 /// Cached restricted state that differs from a fresh computation, by kind.
 struct Mismatches
 {
-  int circumcenters = 0, subdomains = 0, facets = 0, edges = 0, vertexCaches = 0;
-  int total() const { return circumcenters + subdomains + facets + edges + vertexCaches; }
+  int circumcenters = 0, subdomains = 0, facets = 0, surfacePoints = 0, edges = 0, vertexCaches = 0;
+  int total() const { return circumcenters + subdomains + facets + surfacePoints + edges + vertexCaches; }
 };
 
 inline Mismatches compareWithFreshComputation(InternalMesh& m)
@@ -115,12 +115,44 @@ inline Mismatches compareWithFreshComputation(InternalMesh& m)
     if (tr.is_infinite(c) || tr.is_infinite(n))
       continue;
     const Point cc = cachedCenter(c), nc = cachedCenter(n);
-    const bool hits = !m.oracle.segmentIntersections(toVec(cc), toVec(nc)).empty();
+    const std::vector<SurfaceHit> crossings = m.oracle.segmentIntersections(toVec(cc), toVec(nc));
+    const bool hits = !crossings.empty();
     const bool separates = m.oracle.subdomainAt(toVec(cc)) != m.oracle.subdomainAt(toVec(nc));
     const FacetRecord& r = c->info().facets[f->second];
     const FacetRecord& s = n->info().facets[n->index(c)];
     if (r.restricted != (hits || separates) || s.restricted != r.restricted)
       ++out.facets;
+    else if (r.restricted)
+    {
+      // Both sides name one surface point: a crossing (with its patch) farthest from the
+      // facet's circumcenter, or where the dual edge crosses none, the surface point
+      // nearest that. The mesher queried the dual segment from the side it computed the
+      // facet from, and what a crossing reports depends on the segment's direction (in
+      // its last bits, and which point of an overlap when the segment lies in the
+      // surface): either direction's answer is right.
+      constexpr double Tolerance = 1e-9;
+      const auto v = facetVertices(c, f->second);
+      const Vec3 center = toVec(robustCircumcenter(v[0]->point(), v[1]->point(), v[2]->point()));
+      const FacetSurfacePoint& kept = m.rdt.surfacePoint(r);
+      const Vec3 point = toVec(kept.point);
+      auto farthestIs = [&](const std::vector<SurfaceHit>& found) {
+        double farthest = 0;
+        bool crossing = false;
+        for (const SurfaceHit& h : found)
+        {
+          farthest = std::max(farthest, distance(h.point, center));
+          crossing = crossing || (distance(h.point, point) <= Tolerance && h.patch == kept.patch);
+        }
+        return crossing && distance(point, center) >= farthest - Tolerance;
+      };
+      bool right = s.surface == r.surface;
+      if (hits)
+        right = right && (farthestIs(crossings) || farthestIs(m.oracle.segmentIntersections(toVec(nc), toVec(cc))));
+      else if (std::isfinite(center[0] + center[1] + center[2]))
+        right = right && distance(m.oracle.closestOnSurface(center).point, point) <= Tolerance;
+      if (!right)
+        ++out.surfacePoints;
+    }
   }
   const CreaseDistance fresh(m.complex);
   std::map<int, int> incident;

@@ -163,7 +163,14 @@ RestrictedSnapshot snapshot(const InternalMesh& m)
     {
       key[i] = c->vertex(i)->info().id;
       const FacetRecord& r = c->info().facets[i];
-      facets[key[i]] = {r.restricted != 0, r.patch, {r.surfacePoint.x(), r.surfacePoint.y(), r.surfacePoint.z()}};
+      RestrictedSnapshot::FacetState& state = facets[key[i]];
+      state = {r.restricted != 0, -1, {0, 0, 0}};
+      if (r.restricted)
+      {
+        const FacetSurfacePoint& hit = m.rdt.surfacePoint(r);
+        state.patch = hit.patch;
+        state.surfacePoint = {hit.point.x(), hit.point.y(), hit.point.z()};
+      }
     }
     std::sort(key.begin(), key.end());
     s.cells[key] = {c->info().subdomain, facets};
@@ -272,6 +279,27 @@ TEST(MeshTetFlags, FollowTheStarsThroughBatchesMovesAndUndoneTrials)
   EXPECT_EQ(compareWithFreshComputation(m).vertexCaches, 0) << "after pushing surface vertices out";
   EXPECT_GT(asked, 1000);
   EXPECT_GT(changed, 0) << "no vertex changed its answer: the cache went untested";
+}
+
+TEST(SurfacePointTable, AfterItDropsTheEntriesOfGoneFacetsEveryRestrictedFacetStillNamesItsPoint)
+{
+  // Moves rewrite the facets of the cells they make; the table of surface points keeps
+  // the entries of the facets they destroyed until it has twice as many as it kept the
+  // last time (plus 4096), and then renumbers the live ones in every record.
+  InternalMesh m(shapes::cylinder(0.5, 2.0, 32, 8), 300, 0.3, 1, cylinderCriteria());
+  const PscMembership membership(m.complex);
+  refineInBatches(m, membership, 6, 1);
+  ASSERT_EQ(compareWithFreshComputation(m).total(), 0) << "the harness itself";
+  const long before = m.rdt.surfacePointCompactions();
+  int moved = 0;
+  for (unsigned seed = 1; seed <= 60 && m.rdt.surfacePointCompactions() < before + 2; ++seed)
+    for (const auto& [v, p] : someMoves(m, 150, seed))
+      moved += m.rdt.moveVertex(v, p, v->info().kind, v->info().index);
+  EXPECT_GE(m.rdt.surfacePointCompactions(), before + 2) << moved << " moves";
+  const Mismatches after = compareWithFreshComputation(m);
+  EXPECT_EQ(after.facets, 0);
+  EXPECT_EQ(after.surfacePoints, 0);
+  EXPECT_EQ(after.total(), 0);
 }
 
 TEST(TrialMoves, AnUndoneTrialLeavesEveryRecordAsItWas)
@@ -516,8 +544,9 @@ TEST(TrialMoves, AStagedTrialsFacetsAroundItsVertexAreTheOnesItsRecordsGet)
       restrictedAround += early.restricted;
       if (!early.restricted && late.restricted)
         ++restrictedLater;
-      else if (early.restricted != late.restricted || early.patch != late.patch ||
-               (early.restricted && early.surfacePoint != late.surfacePoint))
+      else if (early.restricted != late.restricted ||
+               (early.restricted && (m.rdt.surfacePoint(early).patch != m.rdt.surfacePoint(late).patch ||
+                                     m.rdt.surfacePoint(early).point != m.rdt.surfacePoint(late).point)))
         ++changed;
     }
     m.rdt.keepTrialMove();
