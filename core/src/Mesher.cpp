@@ -333,9 +333,16 @@ TetMesh extractMesh(const RestrictedDelaunay& rdt, const Similarity& frame, int&
 
   TetMesh mesh;
   dropped = 0;
+  // Counted first, so that the tet arrays are allocated once: the triangulation is at its
+  // largest here, and the doubling of growing arrays made the run's peak.
+  size_t outputTets = 0;
   for (auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c)
-    if (isMeshTet(c) && !isOutput(c))
+    if (isOutput(c))
+      ++outputTets;
+    else if (isMeshTet(c))
       ++dropped;
+  mesh.tets.reserve(outputTets);
+  mesh.tetSubdomain.reserve(outputTets);
   std::vector<VertexHandle> used(idCount);
   for (auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c)
     if (isOutput(c))
