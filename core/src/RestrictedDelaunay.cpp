@@ -600,22 +600,32 @@ void RestrictedDelaunay::updateCreaseEdges(const std::vector<CellHandle>& fresh)
   for (const EdgeKey& key : gone)
     forget(Edges.find(key));
 
-  std::vector<EdgeRecord>& records = Scratch.records;
-  records.assign(dirty.size(), EdgeRecord());
+  // Most dirty edges are out of every crease's reach (a fifth are not, on fandisk): the
+  // records, 48 bytes each, are made for the others only. After an optimizer pass the
+  // dirty edges are those of most cells, and a record for each made that pass's update
+  // the run's peak.
   std::vector<char>& restricted = Scratch.restricted;
   restricted.assign(dirty.size(), 0);
-  Pool.forEach(dirty.size(), [&](size_t k) {
-    restricted[k] = !creaseOutOfReach(dirty[k].second) && dualCreaseHit(dirty[k].second, records[k]);
-  });
+  Pool.forEach(dirty.size(), [&](size_t k) { restricted[k] = !creaseOutOfReach(dirty[k].second); });
+  std::vector<std::uint32_t>& inReach = Scratch.inReach;
+  inReach.clear();
   for (size_t k = 0; k < dirty.size(); ++k)
-  {
-    const EdgeKey& key = dirty[k].first;
     if (restricted[k])
-    {
-      keepEdge(key, records[k]);
-    }
+      inReach.push_back(static_cast<std::uint32_t>(k));
+  std::vector<EdgeRecord>& records = Scratch.records; // records[j] for dirty[inReach[j]]
+  records.assign(inReach.size(), EdgeRecord());
+  Pool.forEach(inReach.size(), [&](size_t j) {
+    restricted[inReach[j]] = dualCreaseHit(dirty[inReach[j]].second, records[j]);
+  });
+  for (size_t k = 0, j = 0; k < dirty.size(); ++k)
+  {
+    const bool reached = j < inReach.size() && inReach[j] == k; // then records[j] is its record
+    if (restricted[k]) // only a reached edge
+      keepEdge(dirty[k].first, records[j]);
     else
-      forget(Edges.find(key));
+      forget(Edges.find(dirty[k].first));
+    if (reached)
+      ++j;
   }
 }
 

@@ -278,6 +278,7 @@ private:
     std::vector<std::pair<EdgeKey, Edge>> dirty;
     std::vector<EdgeRecord> records;
     std::vector<char> restricted;
+    std::vector<std::uint32_t> inReach; ///< the dirty edges some crease may reach, by index
   };
   UpdateBuffers Scratch;
   std::vector<VertexHandle> Pending; ///< inserted or invalidated since the last update()
