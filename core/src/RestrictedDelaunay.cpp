@@ -16,6 +16,11 @@
 
 namespace isotet::detail {
 
+namespace {
+/// The six edges of a cell, as pairs of its vertex indices.
+constexpr int EdgeEnds[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+} // namespace
+
 RestrictedDelaunay::RestrictedDelaunay(Delaunay& tr, const SurfaceOracle& oracle, const InputComplex& complex)
   : Tr(tr)
   , Oracle(oracle)
@@ -523,39 +528,106 @@ void RestrictedDelaunay::updateDeferredCreaseEdges()
     updateCreaseEdges(cells);
 }
 
+std::vector<std::pair<int, int>> RestrictedDelaunay::edgeKeyRanges(const std::vector<CellHandle>& fresh) const
+{
+  const size_t MostOccurrences = MostEdgeOccurrences;
+  const std::pair<int, int> everything{std::numeric_limits<int>::min(), std::numeric_limits<int>::max()};
+  if (6 * fresh.size() <= MostOccurrences)
+    return {everything};
+  // A histogram of the edges' lower ids, in at most 65536 buckets of ids, split where a
+  // range would pass the bound (a bucket holds the edges of a few vertices).
+  int lowest = std::numeric_limits<int>::max(), highest = std::numeric_limits<int>::min();
+  for (CellHandle c : fresh)
+    if (!Tr.is_infinite(c))
+      for (int i = 0; i < 4; ++i)
+      {
+        lowest = std::min(lowest, c->vertex(i)->info().id);
+        highest = std::max(highest, c->vertex(i)->info().id);
+      }
+  if (lowest > highest)
+    return {everything};
+  int shift = 0;
+  while (((static_cast<std::int64_t>(highest) - lowest) >> shift) >= 65536)
+    ++shift;
+  std::vector<size_t> counts(((static_cast<std::int64_t>(highest) - lowest) >> shift) + 1, 0);
+  for (CellHandle c : fresh)
+    if (!Tr.is_infinite(c))
+      for (int e = 0; e < 6; ++e)
+        ++counts[(static_cast<std::int64_t>(edgeKey(c->vertex(EdgeEnds[e][0]), c->vertex(EdgeEnds[e][1])).first) -
+                  lowest) >>
+                 shift];
+  std::vector<std::pair<int, int>> ranges;
+  int from = std::numeric_limits<int>::min();
+  size_t inRange = 0;
+  for (size_t b = 0; b < counts.size(); ++b)
+  {
+    if (inRange > 0 && inRange + counts[b] > MostOccurrences)
+    {
+      const int to = static_cast<int>(lowest + (static_cast<std::int64_t>(b) << shift));
+      ranges.push_back({from, to});
+      from = to;
+      inRange = 0;
+    }
+    inRange += counts[b];
+  }
+  ranges.push_back({from, std::numeric_limits<int>::max()});
+  return ranges;
+}
+
 void RestrictedDelaunay::updateCreaseEdges(const std::vector<CellHandle>& fresh)
 {
   // A Voronoi face changes only when one of the edge's incident cells is new, so the
   // new cells' edges are the dirty ones. Any edge may be restricted (a surface vertex
   // next to a crease often owns part of it); the star radii and dualCreaseHit rule most
   // out cheaply.
+  // After an optimizer pass the fresh cells are most of the mesh, and sorting their
+  // edges at once held 192 bytes per cell, the full pipeline's peak: the edges are then
+  // taken by ranges of their lower vertex id. An edge's outcome depends on the mesh
+  // alone, and the edges that went are found among those of the same lower id, so the
+  // ranges one after the other leave what the whole at once would.
+  std::vector<VertexHandle>& corners = Scratch.corners; // vertices of fresh cells with restricted edges
+  corners.clear();
+  bool first = true;
+  const std::vector<std::pair<int, int>> ranges = edgeKeyRanges(fresh);
+  SplitEdgeUpdates += ranges.size() > 1;
+  for (const auto& [from, to] : ranges)
+  {
+    updateCreaseEdgesFrom(fresh, from, to, first);
+    first = false;
+  }
+}
+
+void RestrictedDelaunay::updateCreaseEdgesFrom(const std::vector<CellHandle>& fresh, int from, int to,
+                                               bool collectCorners)
+{
   // Each edge once, as met first in the fresh cells' order (its circulation starts
   // there), sorted by key: the keys packed in 64 bits with the meeting order to break
   // ties sort like a stable sort of the edges, at a fraction of its cost.
-  static constexpr int EdgeEnds[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
   auto ordered = [](int id) { return static_cast<std::uint32_t>(id) ^ 0x80000000u; }; // keeps int order
   auto unpacked = [](std::uint64_t packed) { // the key back, without loading the cell's vertices again
     return EdgeKey(static_cast<int>(static_cast<std::uint32_t>(packed >> 32) ^ 0x80000000u),
                    static_cast<int>(static_cast<std::uint32_t>(packed) ^ 0x80000000u));
   };
+  const bool everything = from == std::numeric_limits<int>::min() && to == std::numeric_limits<int>::max();
   auto& occurrences = Scratch.occurrences; // {packed key, fresh cell index * 6 + edge index}
   occurrences.clear();
-  occurrences.reserve(6 * fresh.size());
-  std::vector<VertexHandle>& corners = Scratch.corners; // vertices of fresh cells with restricted edges
-  corners.clear();
+  occurrences.reserve(everything ? 6 * fresh.size() : MostEdgeOccurrences);
+  std::vector<VertexHandle>& corners = Scratch.corners;
   for (size_t k = 0; k < fresh.size(); ++k)
   {
     const CellHandle c = fresh[k];
     if (Tr.is_infinite(c))
       continue;
-    for (int i = 0; i < 4; ++i)
-      if (c->vertex(i)->info().restrictedEdges > 0)
-        corners.push_back(c->vertex(i));
+    if (collectCorners)
+      for (int i = 0; i < 4; ++i)
+        if (c->vertex(i)->info().restrictedEdges > 0)
+          corners.push_back(c->vertex(i));
     for (int e = 0; e < 6; ++e)
     {
       const EdgeKey key = edgeKey(c->vertex(EdgeEnds[e][0]), c->vertex(EdgeEnds[e][1]));
-      occurrences.push_back({(std::uint64_t(ordered(key.first)) << 32) | ordered(key.second),
-                             static_cast<std::uint32_t>(6 * k + e)});
+      if (everything || (key.first >= from && key.first < to))
+        occurrences.push_back({(std::uint64_t(ordered(key.first)) << 32) | ordered(key.second),
+                               static_cast<std::uint32_t>(6 * k + e)});
     }
   }
   sortByKeyThenPosition(occurrences, Scratch.sortBuffer);
@@ -575,15 +647,19 @@ void RestrictedDelaunay::updateCreaseEdges(const std::vector<CellHandle>& fresh)
   // both its endpoints are vertices of fresh cells. Checking the restricted edges
   // between those vertices (before the dirty ones change the counts) finds them all.
   auto byId = [](VertexHandle a, VertexHandle b) { return a->info().id < b->info().id; };
-  std::sort(corners.begin(), corners.end(), byId);
-  corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+  if (collectCorners)
+  {
+    std::sort(corners.begin(), corners.end(), byId);
+    corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+  }
   // Each such edge is found once, from its endpoint of the lower id, among the
-  // restricted edges (a map by sorted ids) that start there.
+  // restricted edges (a map by sorted ids) that start there; this range's lower ids.
   std::vector<int> cornerIds;
   for (VertexHandle v : corners)
     cornerIds.push_back(v->info().id);
+  const size_t firstCorner = std::lower_bound(cornerIds.begin(), cornerIds.end(), from) - cornerIds.begin();
   std::vector<EdgeKey> gone;
-  for (size_t i = 0; i < corners.size(); ++i)
+  for (size_t i = firstCorner; i < corners.size() && (everything || cornerIds[i] < to); ++i)
     for (auto it = Edges.lower_bound({cornerIds[i], std::numeric_limits<int>::min()});
          it != Edges.end() && it->first.first == cornerIds[i]; ++it)
     {

@@ -617,6 +617,35 @@ TEST(DeferredCreaseEdges, AreTheOnesMovesMadeOneByOneLeave)
   EXPECT_EQ(compareWithFreshComputation(deferred).total(), 0);
 }
 
+TEST(DeferredCreaseEdges, TakenByRangesOfVertexIdsAreTheOnesAllAtOnceLeave)
+{
+  // A crease update with more cell edges than a bound takes them by ranges of their
+  // lower vertex id (after an optimizer pass, most of the mesh): the records, the edges
+  // that went and the vertices' counts must be those of one update of all at once.
+  InternalMesh whole(shapes::cylinder(0.5, 2.0, 32, 8), 300, 0.3, 1, cylinderCriteria());
+  InternalMesh split(shapes::cylinder(0.5, 2.0, 32, 8), 300, 0.3, 1, cylinderCriteria());
+  split.rdt.setMostEdgeOccurrences(600);
+  const PscMembership wholeMembership(whole.complex), splitMembership(split.complex);
+  refineInBatches(whole, wholeMembership, 6, 1);
+  refineInBatches(split, splitMembership, 6, 1);
+  EXPECT_GT(split.rdt.splitEdgeUpdates(), 0) << "the refinement's updates should have been split";
+  ASSERT_TRUE(creaseEdges(whole) == creaseEdges(split));
+  const auto before = creaseEdges(split);
+  for (InternalMesh* m : {&whole, &split})
+  {
+    m->rdt.deferCreaseEdges();
+    for (const auto& [v, p] : someMoves(*m, 300, 37))
+      m->rdt.moveVertex(v, p, v->info().kind, v->info().index);
+    m->rdt.updateDeferredCreaseEdges();
+  }
+  EXPECT_NE(creaseEdges(split), before) << "the moves should change crease edges, or the comparison tests nothing";
+  EXPECT_TRUE(creaseEdges(split) == creaseEdges(whole));
+  for (auto v = split.tr.finite_vertices_begin(), u = whole.tr.finite_vertices_begin();
+       v != split.tr.finite_vertices_end(); ++v, ++u)
+    EXPECT_EQ(v->info().restrictedEdges, u->info().restrictedEdges) << "vertex " << v->info().id;
+  EXPECT_EQ(compareWithFreshComputation(split).total(), 0);
+}
+
 TEST(Threads, TheSameSeedGivesTheSameMeshWithOneAndTwoThreads)
 {
   const InputComplex complex = InputComplex::build(shapes::cylinder(0.5, 2.0, 32, 8));
