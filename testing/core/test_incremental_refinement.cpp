@@ -567,6 +567,16 @@ std::map<EdgeKey, std::pair<int, std::array<double, 3>>> creaseEdges(const Inter
   return edges;
 }
 
+/// The same crease edges, records to the bit, and the same counts at every vertex, in two
+/// meshes built alike.
+void expectSameCreaseEdges(const InternalMesh& m, const InternalMesh& reference)
+{
+  EXPECT_TRUE(creaseEdges(m) == creaseEdges(reference));
+  for (auto v = m.tr.finite_vertices_begin(), u = reference.tr.finite_vertices_begin(); v != m.tr.finite_vertices_end();
+       ++v, ++u)
+    EXPECT_EQ(v->info().restrictedEdges, u->info().restrictedEdges) << "vertex " << v->info().id;
+}
+
 TEST(DeferredCreaseEdges, AreTheOnesMovesMadeOneByOneLeave)
 {
   // An optimizer pass computes the crease edges of its moves' cells once, after its last
@@ -610,10 +620,7 @@ TEST(DeferredCreaseEdges, AreTheOnesMovesMadeOneByOneLeave)
   deferred.rdt.updateDeferredCreaseEdges();
 
   EXPECT_NE(creaseEdges(eager), before) << "the moves should change crease edges, or the comparison tests nothing";
-  EXPECT_TRUE(creaseEdges(deferred) == creaseEdges(eager));
-  for (auto v = deferred.tr.finite_vertices_begin(), u = eager.tr.finite_vertices_begin();
-       v != deferred.tr.finite_vertices_end(); ++v, ++u)
-    EXPECT_EQ(v->info().restrictedEdges, u->info().restrictedEdges) << "vertex " << v->info().id;
+  expectSameCreaseEdges(deferred, eager);
   EXPECT_EQ(compareWithFreshComputation(deferred).total(), 0);
 }
 
@@ -639,10 +646,7 @@ TEST(DeferredCreaseEdges, TakenByRangesOfVertexIdsAreTheOnesAllAtOnceLeave)
     m->rdt.updateDeferredCreaseEdges();
   }
   EXPECT_NE(creaseEdges(split), before) << "the moves should change crease edges, or the comparison tests nothing";
-  EXPECT_TRUE(creaseEdges(split) == creaseEdges(whole));
-  for (auto v = split.tr.finite_vertices_begin(), u = whole.tr.finite_vertices_begin();
-       v != split.tr.finite_vertices_end(); ++v, ++u)
-    EXPECT_EQ(v->info().restrictedEdges, u->info().restrictedEdges) << "vertex " << v->info().id;
+  expectSameCreaseEdges(split, whole);
   EXPECT_EQ(compareWithFreshComputation(split).total(), 0);
 }
 
