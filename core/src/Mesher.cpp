@@ -598,6 +598,7 @@ TetMesh meshInCanonicalFrame(const InputComplex& complex, const Criteria& criter
                        " tets with a dihedral angle under " + std::to_string(options.sliverBound) + " degrees");
   }
   rdt.update();
+  rdt.releaseUpdateBuffers(); // no update follows: their memory would add to the extraction's
   TetMesh mesh = extractMesh(rdt, frame, stats.droppedTets);
   stats.boundaryFacetsNotRestricted = mesh.stats.boundaryFacetsNotRestricted;
   stats.restrictedFacetsInside = mesh.stats.restrictedFacetsInside;

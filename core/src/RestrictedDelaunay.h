@@ -150,6 +150,9 @@ public:
   long splitEdgeUpdates() const { return SplitEdgeUpdates; }
   /// Times the table of restricted facets' surface points dropped its unused entries.
   long surfacePointCompactions() const { return SurfacePointCompactions; }
+  /// Frees the buffers the updates keep between calls (sized by the largest one so far),
+  /// for a caller done updating; a later update allocates them again.
+  void releaseUpdateBuffers() { Scratch = UpdateBuffers(); }
   /// Marks the cells incident to v for recomputation by the next update() and resets
   /// the vertex's caches; for a caller that changed v's point itself.
   void invalidateStar(VertexHandle v);
