@@ -587,17 +587,44 @@ void RestrictedDelaunay::updateCreaseEdges(const std::vector<CellHandle>& fresh)
   // ranges one after the other leave what the whole at once would.
   std::vector<VertexHandle>& corners = Scratch.corners; // vertices of fresh cells with restricted edges
   corners.clear();
-  bool first = true;
   const std::vector<std::pair<int, int>> ranges = edgeKeyRanges(fresh);
-  SplitEdgeUpdates += ranges.size() > 1;
-  for (const auto& [from, to] : ranges)
+  if (ranges.size() == 1)
   {
-    updateCreaseEdgesFrom(fresh, from, to, first);
-    first = false;
+    updateCreaseEdgesFrom(fresh, nullptr, ranges[0].first, ranges[0].second, true);
+    return;
   }
+  ++SplitEdgeUpdates;
+  // One pass lists each range's cells (in the fresh order), so that a range visits its
+  // own cells only: a pass over all of them per range, at random places in memory, made
+  // the full pipeline at 1.15 M tets 1.18x slower. The same pass collects the corners.
+  std::vector<std::vector<std::uint32_t>> members(ranges.size());
+  for (size_t k = 0; k < fresh.size(); ++k)
+  {
+    const CellHandle c = fresh[k];
+    if (Tr.is_infinite(c))
+      continue;
+    for (int i = 0; i < 4; ++i)
+      if (c->vertex(i)->info().restrictedEdges > 0)
+        corners.push_back(c->vertex(i));
+    for (int e = 0; e < 6; ++e)
+    {
+      const int lower = edgeKey(c->vertex(EdgeEnds[e][0]), c->vertex(EdgeEnds[e][1])).first;
+      const size_t r = std::upper_bound(ranges.begin(), ranges.end(), lower,
+                                        [](int id, const std::pair<int, int>& range) { return id < range.first; }) -
+                       ranges.begin() - 1;
+      if (members[r].empty() || members[r].back() != k)
+        members[r].push_back(static_cast<std::uint32_t>(k));
+    }
+  }
+  auto byId = [](VertexHandle a, VertexHandle b) { return a->info().id < b->info().id; };
+  std::sort(corners.begin(), corners.end(), byId);
+  corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+  for (size_t r = 0; r < ranges.size(); ++r)
+    updateCreaseEdgesFrom(fresh, &members[r], ranges[r].first, ranges[r].second, false);
 }
 
-void RestrictedDelaunay::updateCreaseEdgesFrom(const std::vector<CellHandle>& fresh, int from, int to,
+void RestrictedDelaunay::updateCreaseEdgesFrom(const std::vector<CellHandle>& fresh,
+                                               const std::vector<std::uint32_t>* cells, int from, int to,
                                                bool collectCorners)
 {
   // Each edge once, as met first in the fresh cells' order (its circulation starts
@@ -613,8 +640,10 @@ void RestrictedDelaunay::updateCreaseEdgesFrom(const std::vector<CellHandle>& fr
   occurrences.clear();
   occurrences.reserve(everything ? 6 * fresh.size() : MostEdgeOccurrences);
   std::vector<VertexHandle>& corners = Scratch.corners;
-  for (size_t k = 0; k < fresh.size(); ++k)
+  const size_t visited = cells ? cells->size() : fresh.size();
+  for (size_t m = 0; m < visited; ++m)
   {
+    const size_t k = cells ? (*cells)[m] : m;
     const CellHandle c = fresh[k];
     if (Tr.is_infinite(c))
       continue;
@@ -646,9 +675,9 @@ void RestrictedDelaunay::updateCreaseEdgesFrom(const std::vector<CellHandle>& fr
   // An edge that disappeared belonged to a destroyed cell, whose place new cells took:
   // both its endpoints are vertices of fresh cells. Checking the restricted edges
   // between those vertices (before the dirty ones change the counts) finds them all.
-  auto byId = [](VertexHandle a, VertexHandle b) { return a->info().id < b->info().id; };
   if (collectCorners)
   {
+    auto byId = [](VertexHandle a, VertexHandle b) { return a->info().id < b->info().id; };
     std::sort(corners.begin(), corners.end(), byId);
     corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
   }

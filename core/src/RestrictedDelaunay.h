@@ -142,8 +142,8 @@ public:
   /// update() calls so far that visited the noted stars only, and that scanned every cell.
   long incrementalUpdates() const { return IncrementalUpdates; }
   long scanningUpdates() const { return ScanningUpdates; }
-  /// The crease update takes the edges of at most this many cell edges at once (2^21:
-  /// 64 MiB with the sort's buffer); more are taken by ranges of their lower vertex id,
+  /// The crease update takes the edges of at most this many cell edges at once (2^18:
+  /// 8 MiB with the sort's buffer); more are taken by ranges of their lower vertex id,
   /// with the same outcome. Settable so that a test can split small updates.
   void setMostEdgeOccurrences(size_t n) { MostEdgeOccurrences = std::max<size_t>(n, 1); }
   /// Crease updates so far that took their edges in more than one range.
@@ -261,9 +261,12 @@ private:
   /// Ranges [from, to) of lower vertex ids that split the fresh cells' edges into parts
   /// of at most MostEdgeOccurrences (one range for all, when they are fewer).
   std::vector<std::pair<int, int>> edgeKeyRanges(const std::vector<CellHandle>& fresh) const;
-  /// updateCreaseEdges for the edges whose lower id is in [from, to); the first call
-  /// collects the vertices with restricted edges, before any count changes.
-  void updateCreaseEdgesFrom(const std::vector<CellHandle>& fresh, int from, int to, bool collectCorners);
+  /// updateCreaseEdges for the edges whose lower id is in [from, to), met in `cells` (the
+  /// indices in `fresh` of the cells with such edges, in order; null: all of them). With
+  /// `collectCorners`, it also collects the vertices with restricted edges (before any
+  /// count changes); otherwise the caller has.
+  void updateCreaseEdgesFrom(const std::vector<CellHandle>& fresh, const std::vector<std::uint32_t>* cells, int from,
+                             int to, bool collectCorners);
   /// Stores a restricted edge's record (new or changed).
   void keepEdge(const EdgeKey& key, const EdgeRecord& record);
   std::map<EdgeKey, EdgeRecord>::iterator forget(std::map<EdgeKey, EdgeRecord>::iterator it);
@@ -283,7 +286,7 @@ private:
   std::vector<FacetSurfacePoint> SurfacePoints;
   size_t SurfacePointsKept = 0; ///< entries the last compaction kept
   long SurfacePointCompactions = 0;
-  size_t MostEdgeOccurrences = size_t(1) << 21;
+  size_t MostEdgeOccurrences = size_t(1) << 18;
   long SplitEdgeUpdates = 0;
   /// recomputeFacetsAndEdges' buffers, kept between calls: fresh memory for them every
   /// batch cost a page fault per 4 KiB, 4.6% of refinement's time on fandisk at 2%.
