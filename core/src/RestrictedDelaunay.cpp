@@ -19,6 +19,14 @@ namespace isotet::detail {
 namespace {
 /// The six edges of a cell, as pairs of its vertex indices.
 constexpr int EdgeEnds[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+
+/// Each vertex once, by id.
+void sortUniqueById(std::vector<VertexHandle>& vertices)
+{
+  std::sort(vertices.begin(), vertices.end(),
+            [](VertexHandle a, VertexHandle b) { return a->info().id < b->info().id; });
+  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+}
 } // namespace
 
 RestrictedDelaunay::RestrictedDelaunay(Delaunay& tr, const SurfaceOracle& oracle, const InputComplex& complex)
@@ -530,9 +538,8 @@ void RestrictedDelaunay::updateDeferredCreaseEdges()
 
 std::vector<std::pair<int, int>> RestrictedDelaunay::edgeKeyRanges(const std::vector<CellHandle>& fresh) const
 {
-  const size_t MostOccurrences = MostEdgeOccurrences;
   const std::pair<int, int> everything{std::numeric_limits<int>::min(), std::numeric_limits<int>::max()};
-  if (6 * fresh.size() <= MostOccurrences)
+  if (6 * fresh.size() <= MostEdgeOccurrences)
     return {everything};
   // A histogram of the edges' lower ids, in at most 65536 buckets of ids, split where a
   // range would pass the bound (a bucket holds the edges of a few vertices).
@@ -561,7 +568,7 @@ std::vector<std::pair<int, int>> RestrictedDelaunay::edgeKeyRanges(const std::ve
   size_t inRange = 0;
   for (size_t b = 0; b < counts.size(); ++b)
   {
-    if (inRange > 0 && inRange + counts[b] > MostOccurrences)
+    if (inRange > 0 && inRange + counts[b] > MostEdgeOccurrences)
     {
       const int to = static_cast<int>(lowest + (static_cast<std::int64_t>(b) << shift));
       ranges.push_back({from, to});
@@ -616,9 +623,7 @@ void RestrictedDelaunay::updateCreaseEdges(const std::vector<CellHandle>& fresh)
         members[r].push_back(static_cast<std::uint32_t>(k));
     }
   }
-  auto byId = [](VertexHandle a, VertexHandle b) { return a->info().id < b->info().id; };
-  std::sort(corners.begin(), corners.end(), byId);
-  corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+  sortUniqueById(corners);
   for (size_t r = 0; r < ranges.size(); ++r)
     updateCreaseEdgesFrom(fresh, &members[r], ranges[r].first, ranges[r].second, false);
 }
@@ -676,11 +681,7 @@ void RestrictedDelaunay::updateCreaseEdgesFrom(const std::vector<CellHandle>& fr
   // both its endpoints are vertices of fresh cells. Checking the restricted edges
   // between those vertices (before the dirty ones change the counts) finds them all.
   if (collectCorners)
-  {
-    auto byId = [](VertexHandle a, VertexHandle b) { return a->info().id < b->info().id; };
-    std::sort(corners.begin(), corners.end(), byId);
-    corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
-  }
+    sortUniqueById(corners);
   // Each such edge is found once, from its endpoint of the lower id, among the
   // restricted edges (a map by sorted ids) that start there; this range's lower ids.
   std::vector<int> cornerIds;
