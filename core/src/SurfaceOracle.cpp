@@ -16,6 +16,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 
 namespace isotet {
 
@@ -80,6 +81,155 @@ std::vector<SurfaceHit> sortedUnique(std::vector<SurfaceHit> hits, double tolera
   return out;
 }
 
+/// The surface's triangles in lists of the voxels of a uniform grid, for the oracle's most frequent
+/// call: a short segment (the dual segment of a new cell's facet), which most often
+/// meets nothing. The voxels under the segment's bounding box list every triangle it
+/// can meet, and near no surface they are empty: a few reads instead of a descent of the
+/// tree (about 38 box tests per segment on the elephant). A triangle is listed in every
+/// voxel its bounding box overlaps, and visited from the first of those the query's
+/// voxels include, so once.
+///
+/// Why this finds every hit: a point of both the segment and a triangle lies in both
+/// bounding boxes, and the voxel index of a coordinate is a monotone function of it
+/// (a subtraction and a multiplication, rounded, then clamped), so the two ranges of
+/// voxels share the point's voxel on each axis.
+class TriangleGrid
+{
+public:
+  void build(const std::vector<Triangle>& triangles)
+  {
+    Enabled = false;
+    if (triangles.empty())
+      return;
+    Bounds = triangles.front().bbox();
+    for (const Triangle& t : triangles)
+      Bounds += t.bbox();
+    double longest = 0;
+    for (int axis = 0; axis < 3; ++axis)
+      longest = std::max(longest, Bounds.max(axis) - Bounds.min(axis));
+    if (!(longest > 0) || !std::isfinite(longest))
+      return;
+    double volume = 1;
+    for (int axis = 0; axis < 3; ++axis)
+      volume *= std::max(Bounds.max(axis) - Bounds.min(axis), 1e-3 * longest);
+    // About VoxelsPerTriangle voxels per triangle, cubic. Large slanted triangles are
+    // listed in every voxel of their box: where that would exceed the budget the grid
+    // is coarsened, and left out (the tree answers every query) if that does not help.
+    const double budget = std::max(MinIncidences, IncidencesPerTriangle * static_cast<double>(triangles.size()));
+    std::vector<std::array<int, 3>> first(triangles.size()), last(triangles.size());
+    double voxels = std::min(MaxVoxels, VoxelsPerTriangle * static_cast<double>(triangles.size()));
+    for (int attempt = 0; attempt < Coarsenings && !Enabled; ++attempt, voxels /= 8)
+    {
+      const double spacing = std::cbrt(volume / std::max(voxels, 1.0));
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        const double extent = Bounds.max(axis) - Bounds.min(axis);
+        Size[axis] = std::max(1, static_cast<int>(std::min<double>(MaxPerAxis, std::ceil(extent / spacing))));
+        Scale[axis] = extent > 0 ? Size[axis] / extent : 0;
+      }
+      double incidences = 0;
+      for (size_t t = 0; t < triangles.size(); ++t)
+      {
+        const CGAL::Bbox_3 box = triangles[t].bbox();
+        double span = 1;
+        for (int axis = 0; axis < 3; ++axis)
+        {
+          first[t][axis] = index(box.min(axis), axis);
+          last[t][axis] = index(box.max(axis), axis);
+          span *= last[t][axis] - first[t][axis] + 1;
+        }
+        incidences += span;
+      }
+      Enabled = incidences <= budget;
+    }
+    if (!Enabled)
+      return;
+    const size_t count = static_cast<size_t>(Size[0]) * Size[1] * Size[2];
+    Offsets.assign(count + 1, 0);
+    for (size_t t = 0; t < triangles.size(); ++t)
+      forEachVoxel(first[t], last[t], [&](size_t v) { ++Offsets[v + 1]; });
+    for (size_t v = 0; v < count; ++v)
+      Offsets[v + 1] += Offsets[v];
+    Ids.resize(Offsets[count]);
+    std::vector<uint32_t> fill(Offsets.begin(), Offsets.end() - 1);
+    for (size_t t = 0; t < triangles.size(); ++t)
+      forEachVoxel(first[t], last[t], [&](size_t v) { Ids[fill[v]++] = static_cast<int>(t); });
+    First = std::move(first);
+  }
+
+  /// Calls visit(t) once for each triangle t listed in the voxels under `box` (among them
+  /// every triangle a query inside the box meets). False, without a call, when the box
+  /// spans more than MaxQueryVoxels voxels: the tree answers such a query better.
+  template <class Visit>
+  bool forEachNear(const CGAL::Bbox_3& box, Visit&& visit) const
+  {
+    if (!Enabled)
+      return false;
+    std::array<int, 3> lo, hi;
+    size_t span = 1;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      if (box.max(axis) < Bounds.min(axis) || box.min(axis) > Bounds.max(axis))
+        return true; // away from every triangle's box
+      lo[axis] = index(box.min(axis), axis);
+      hi[axis] = index(box.max(axis), axis);
+      span *= static_cast<size_t>(hi[axis] - lo[axis] + 1);
+    }
+    if (span > MaxQueryVoxels)
+      return false;
+    for (int k = lo[2]; k <= hi[2]; ++k)
+      for (int j = lo[1]; j <= hi[1]; ++j)
+        for (int i = lo[0]; i <= hi[0]; ++i)
+        {
+          const size_t v = voxel(i, j, k);
+          for (uint32_t e = Offsets[v]; e < Offsets[v + 1]; ++e)
+          {
+            const int t = Ids[e];
+            const auto& first = First[t];
+            // Only from the first voxel of the query's that lists it.
+            if (i == std::max(first[0], lo[0]) && j == std::max(first[1], lo[1]) && k == std::max(first[2], lo[2]))
+              visit(t);
+          }
+        }
+    return true;
+  }
+
+private:
+  static constexpr double VoxelsPerTriangle = 16;
+  static constexpr double IncidencesPerTriangle = 32; // the budget of the voxels' lists,
+  static constexpr double MinIncidences = 1 << 20;    // and at least this (4 MB)
+  static constexpr int Coarsenings = 4;               // tries, each with an eighth of the voxels
+  static constexpr double MaxVoxels = 1 << 22;
+  static constexpr int MaxPerAxis = 1 << 10;
+  static constexpr size_t MaxQueryVoxels = 64;
+
+  int index(double x, int axis) const
+  {
+    const double u = (x - Bounds.min(axis)) * Scale[axis];
+    return u <= 0 ? 0 : u >= Size[axis] ? Size[axis] - 1 : static_cast<int>(u);
+  }
+  size_t voxel(int i, int j, int k) const
+  {
+    return static_cast<size_t>(i) + static_cast<size_t>(Size[0]) * (j + static_cast<size_t>(Size[1]) * k);
+  }
+  template <class F>
+  void forEachVoxel(const std::array<int, 3>& lo, const std::array<int, 3>& hi, F&& f) const
+  {
+    for (int k = lo[2]; k <= hi[2]; ++k)
+      for (int j = lo[1]; j <= hi[1]; ++j)
+        for (int i = lo[0]; i <= hi[0]; ++i)
+          f(voxel(i, j, k));
+  }
+
+  bool Enabled = false;
+  CGAL::Bbox_3 Bounds;
+  std::array<int, 3> Size{1, 1, 1};
+  std::array<double, 3> Scale{0, 0, 0};
+  std::vector<uint32_t> Offsets; // voxel v lists Ids[Offsets[v] .. Offsets[v + 1])
+  std::vector<int> Ids;
+  std::vector<std::array<int, 3>> First; // each triangle's lowest voxel on each axis
+};
+
 /// Inside test of one closed component.
 struct ComponentSide
 {
@@ -92,6 +242,7 @@ struct ComponentSide
 struct SurfaceOracle::Trees
 {
   TriangleTree surface;
+  TriangleGrid surfaceGrid; // the same triangles, for short segments
   std::vector<TriangleTree> patches;
   SegmentTree creaseSegments; // ids index creaseSegmentOwner
   std::vector<std::array<int, 2>> creaseSegmentOwner; // {crease, segment within it}
@@ -120,6 +271,7 @@ SurfaceOracle::SurfaceOracle(const InputComplex& complex)
     patch.ids.push_back(static_cast<int>(f));
   }
   T->surface.build();
+  T->surfaceGrid.build(T->surface.shapes);
   for (auto& p : T->patches)
     p.build();
 
@@ -289,18 +441,34 @@ private:
 /// up to parameter `tEnd` (1 for the segment, infinity for the ray), parameterised so
 /// that point = origin + t direction, sorted and without repeats.
 template <class Query>
-std::vector<SurfaceHit> linearHits(const TriangleTree& surface, const std::vector<int>& trianglePatches,
-                                   const Query& query, const Vec3& origin, const Vec3& direction, double tEnd,
-                                   double tolerance, double boxMargin)
+std::vector<SurfaceHit> linearHits(const TriangleTree& surface, const TriangleGrid* grid,
+                                   const std::vector<int>& trianglePatches, const Query& query, const Vec3& origin,
+                                   const Vec3& direction, double tEnd, double tolerance, double boxMargin)
 {
   if (query.is_degenerate())
     return {};
   using Result = typename TriangleTree::Tree::template Intersection_and_primitive_id<Query>::Type;
   std::vector<Result> results;
-  using Out = std::back_insert_iterator<std::vector<Result>>;
-  FastBoxListingTraits<TriangleTree::Tree, Query, Out> traits(surface.tree, origin, direction, tEnd, boxMargin,
-                                                              std::back_inserter(results));
-  surface.tree.traversal(query, traits);
+  // The grid's triangles come in another order than the tree's, but the hits are sorted
+  // (by parameter, then triangle) before they are used: the same hits either way.
+  const LinearQueryBoxTest box(origin, direction, tEnd, boxMargin);
+  const auto intersection = surface.tree.traits().intersection_object();
+  auto test = [&](int t) {
+    const auto it = surface.shapes.cbegin() + t;
+    if (box.mayMeet(it->bbox()))
+      if (auto hit = intersection(query, TriangleTree::Primitive(it)))
+        results.push_back(*hit);
+  };
+  bool listed = false;
+  if constexpr (std::is_same_v<Query, Segment>)
+    listed = grid && grid->forEachNear(query.bbox(), test);
+  if (!listed)
+  {
+    using Out = std::back_insert_iterator<std::vector<Result>>;
+    FastBoxListingTraits<TriangleTree::Tree, Query, Out> traits(surface.tree, origin, direction, tEnd, boxMargin,
+                                                                std::back_inserter(results));
+    surface.tree.traversal(query, traits);
+  }
   const double len2 = dot(direction, direction);
   std::vector<SurfaceHit> hits;
   for (const auto& r : results)
@@ -315,14 +483,14 @@ std::vector<SurfaceHit> linearHits(const TriangleTree& surface, const std::vecto
 
 std::vector<SurfaceHit> SurfaceOracle::segmentIntersections(const Vec3& a, const Vec3& b) const
 {
-  return linearHits(T->surface, Complex.trianglePatches(), Segment(toCgal(a), toCgal(b)), a, b - a, 1.0, T->tolerance,
+  return linearHits(T->surface, &T->surfaceGrid, Complex.trianglePatches(), Segment(toCgal(a), toCgal(b)), a, b - a, 1.0, T->tolerance,
                     T->boxMargin);
 }
 
 std::vector<SurfaceHit> SurfaceOracle::rayIntersections(const Vec3& origin, const Vec3& direction) const
 {
   const Ray query(toCgal(origin), K::Vector_3(direction[0], direction[1], direction[2]));
-  return linearHits(T->surface, Complex.trianglePatches(), query, origin, direction,
+  return linearHits(T->surface, nullptr, Complex.trianglePatches(), query, origin, direction,
                     std::numeric_limits<double>::infinity(), T->tolerance, T->boxMargin);
 }
 

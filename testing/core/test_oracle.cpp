@@ -123,6 +123,42 @@ TEST(Oracle, LinearQueriesFindEveryTriangleTheyMeetAndNoOther)
   EXPECT_GT(rayHits, 1000);
 }
 
+TEST(Oracle, ShortSegmentsFindEveryTriangleTheyMeetAndNoOther)
+{
+  // Short segments (a cell's dual segment) are answered from a grid of the triangles,
+  // not the tree: the same hits, also for segments that end on, lie in or cross the
+  // planes of voxels, faces and edges (coordinates on multiples of 1/12, where the
+  // cube's voxels and triangle edges lie), on a curved surface of many triangles, and
+  // on a cylinder whose long side triangles are listed in whole columns of voxels.
+  const InputComplex cube = InputComplex::build(shapes::cube(2, {0, 0, 0}, 3));
+  const InputComplex sphere = InputComplex::build(shapes::sphere(1, {0.2, -0.1, 0.3}, 4));
+  const InputComplex cylinder = InputComplex::build(shapes::cylinder(0.9, 2.2, 48, 1));
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> coordinate(-1.2, 1.2), step(-0.25, 0.25);
+  std::uniform_int_distribution<int> pick(0, 7), tick(-14, 14);
+  int segmentHits = 0;
+  for (const InputComplex* c : {&cube, &sphere, &cylinder})
+  {
+    const SurfaceOracle oracle(*c);
+    for (int k = 0; k < 20000 && !::testing::Test::HasFailure(); ++k)
+    {
+      Vec3 a{coordinate(random), coordinate(random), coordinate(random)};
+      for (int axis = 0; axis < 3; ++axis)
+        if (pick(random) < 3)
+          a[axis] = tick(random) / 12.0;
+      Vec3 b = a;
+      for (int axis = 0; axis < 3; ++axis)
+        if (pick(random) < 6) // else the segment lies in a plane of the lattice
+          b[axis] += pick(random) < 2 ? tick(random) / 48.0 : step(random);
+      if (distance(a, b) == 0)
+        continue;
+      const Epick::Point_3 pa(a[0], a[1], a[2]), pb(b[0], b[1], b[2]);
+      expectSameHits(oracle.segmentIntersections(a, b), bruteForceHits(*c, Epick::Segment_3(pa, pb)), segmentHits);
+    }
+  }
+  EXPECT_GT(segmentHits, 3000);
+}
+
 TEST(Oracle, RayFromCentreHitsOnce)
 {
   const InputComplex c = InputComplex::build(shapes::sphere(2, {1, 1, 1}, 4));
