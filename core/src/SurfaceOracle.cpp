@@ -81,9 +81,9 @@ std::vector<SurfaceHit> sortedUnique(std::vector<SurfaceHit> hits, double tolera
   return out;
 }
 
-/// The surface's triangles in lists of the voxels of a uniform grid, for the oracle's most frequent
-/// call: a short segment (the dual segment of a new cell's facet), which most often
-/// meets nothing. The voxels under the segment's bounding box list every triangle it
+/// The surface's triangles in lists of the voxels of a uniform grid, for the oracle's
+/// most frequent call: a short segment (the dual segment of a new cell's facet), which
+/// most often meets nothing. The voxels under the segment's bounding box list every triangle it
 /// can meet, and near no surface they are empty: a few reads instead of a descent of the
 /// tree (about 38 box tests per segment on the elephant). A triangle is listed in every
 /// voxel its bounding box overlaps, and visited from the first of those the query's
@@ -169,6 +169,8 @@ public:
     size_t span = 1;
     for (int axis = 0; axis < 3; ++axis)
     {
+      if (!std::isfinite(box.min(axis)) || !std::isfinite(box.max(axis)))
+        return false; // no voxel index: the tree's box tests let a NaN through
       if (box.max(axis) < Bounds.min(axis) || box.min(axis) > Bounds.max(axis))
         return true; // away from every triangle's box
       lo[axis] = index(box.min(axis), axis);
@@ -441,7 +443,7 @@ private:
 /// up to parameter `tEnd` (1 for the segment, infinity for the ray), parameterised so
 /// that point = origin + t direction, sorted and without repeats.
 template <class Query>
-std::vector<SurfaceHit> linearHits(const TriangleTree& surface, const TriangleGrid* grid,
+std::vector<SurfaceHit> linearHits(const TriangleTree& surface, const TriangleGrid* grid, // null: the tree only
                                    const std::vector<int>& trianglePatches, const Query& query, const Vec3& origin,
                                    const Vec3& direction, double tEnd, double tolerance, double boxMargin)
 {
@@ -483,8 +485,8 @@ std::vector<SurfaceHit> linearHits(const TriangleTree& surface, const TriangleGr
 
 std::vector<SurfaceHit> SurfaceOracle::segmentIntersections(const Vec3& a, const Vec3& b) const
 {
-  return linearHits(T->surface, &T->surfaceGrid, Complex.trianglePatches(), Segment(toCgal(a), toCgal(b)), a, b - a, 1.0, T->tolerance,
-                    T->boxMargin);
+  return linearHits(T->surface, &T->surfaceGrid, Complex.trianglePatches(), Segment(toCgal(a), toCgal(b)), a, b - a,
+                    1.0, T->tolerance, T->boxMargin);
 }
 
 std::vector<SurfaceHit> SurfaceOracle::rayIntersections(const Vec3& origin, const Vec3& direction) const
