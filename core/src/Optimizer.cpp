@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace isotet::detail {
@@ -15,6 +16,53 @@ namespace {
 double signedVolume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
 {
   return dot(cross(b - a, c - a), d - a) / 6.0;
+}
+
+/// Spreads the low 21 bits of x to every third bit (the Morton code's interleaving).
+uint64_t spreadBits(uint64_t x)
+{
+  x &= 0x1fffff;
+  x = (x | x << 32) & 0x1f00000000ffffull;
+  x = (x | x << 16) & 0x1f0000ff0000ffull;
+  x = (x | x << 8) & 0x100f00f00f00f00full;
+  x = (x | x << 4) & 0x10c30c30c30c30c3ull;
+  x = (x | x << 2) & 0x1249249249249249ull;
+  return x;
+}
+
+/// The positions of `vertices` in Morton (Z) order of their points. The plans are
+/// read-only and each writes its own slot, so their order changes nothing but memory
+/// traffic: in id order, consecutive plans walk stars far apart (a batch's vertices are
+/// spread over the mesh), and on a mesh larger than the cache each walk reads its cells
+/// from memory; in Z order neighbours follow each other and share cells.
+std::vector<uint32_t> mortonOrder(const std::vector<VertexHandle>& vertices)
+{
+  std::vector<uint32_t> order(vertices.size());
+  if (vertices.empty())
+    return order;
+  Vec3 lo = toVec(vertices.front()->point()), hi = lo;
+  for (VertexHandle v : vertices)
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      lo[axis] = std::min(lo[axis], v->point()[axis]);
+      hi[axis] = std::max(hi[axis], v->point()[axis]);
+    }
+  std::vector<std::pair<uint64_t, uint32_t>> keyed(vertices.size());
+  for (size_t k = 0; k < vertices.size(); ++k)
+  {
+    uint64_t code = 0;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      const double extent = hi[axis] - lo[axis];
+      const double u = extent > 0 ? (vertices[k]->point()[axis] - lo[axis]) / extent : 0;
+      code |= spreadBits(static_cast<uint64_t>(std::clamp(u, 0.0, 1.0) * 0x1fffff)) << axis;
+    }
+    keyed[k] = {code, static_cast<uint32_t>(k)};
+  }
+  std::sort(keyed.begin(), keyed.end());
+  for (size_t k = 0; k < keyed.size(); ++k)
+    order[k] = keyed[k].second;
+  return order;
 }
 
 /// Density of the sizing's metric: a volume measured in it is |T| / h^3 (paper 2.5).
@@ -334,8 +382,10 @@ PassReport MeshOptimizer::pass(const ResolvedCriteria& criteria, bool betweenBat
   enum class Outcome : char { NoTets, Excellent, Settled, Moves };
   std::vector<Outcome> outcomes(vertices.size());
   std::vector<Move> planned(vertices.size());
-  auto plan = [&](size_t k) {
+  const std::vector<uint32_t> planOrder = mortonOrder(vertices);
+  auto plan = [&](size_t i) {
     thread_local VertexRing ring; // its vectors keep their capacity from plan to plan
+    const size_t k = planOrder[i];
     const VertexHandle v = vertices[k];
     restrictedRing(tr, v, ring);
     if (ring.tets.empty())
