@@ -116,7 +116,6 @@ public:
     // listed in every voxel of their box: where that would exceed the budget the grid
     // is coarsened, and left out (the tree answers every query) if that does not help.
     const double budget = std::max(MinIncidences, IncidencesPerTriangle * static_cast<double>(triangles.size()));
-    std::vector<std::array<int, 3>> first(triangles.size()), last(triangles.size());
     double voxels = std::min(MaxVoxels, VoxelsPerTriangle * static_cast<double>(triangles.size()));
     for (int attempt = 0; attempt < Coarsenings && !Enabled; ++attempt, voxels /= 8)
     {
@@ -128,33 +127,35 @@ public:
         Scale[axis] = extent > 0 ? Size[axis] / extent : 0;
       }
       double incidences = 0;
-      for (size_t t = 0; t < triangles.size(); ++t)
+      for (const Triangle& t : triangles)
       {
-        const CGAL::Bbox_3 box = triangles[t].bbox();
-        double span = 1;
-        for (int axis = 0; axis < 3; ++axis)
-        {
-          first[t][axis] = index(box.min(axis), axis);
-          last[t][axis] = index(box.max(axis), axis);
-          span *= last[t][axis] - first[t][axis] + 1;
-        }
-        incidences += span;
+        const auto [lo, hi] = voxelsOf(t.bbox());
+        incidences += double(hi[0] - lo[0] + 1) * (hi[1] - lo[1] + 1) * (hi[2] - lo[2] + 1);
       }
       Enabled = incidences <= budget;
     }
     if (!Enabled)
       return;
+    // A counting sort: the counts, their running sums (each voxel's end), then each list
+    // filled from its end (a list's order does not matter).
     const size_t count = static_cast<size_t>(Size[0]) * Size[1] * Size[2];
     Offsets.assign(count + 1, 0);
+    First.resize(triangles.size());
     for (size_t t = 0; t < triangles.size(); ++t)
-      forEachVoxel(first[t], last[t], [&](size_t v) { ++Offsets[v + 1]; });
+    {
+      const auto [lo, hi] = voxelsOf(triangles[t].bbox());
+      for (int axis = 0; axis < 3; ++axis)
+        First[t][axis] = static_cast<uint16_t>(lo[axis]);
+      forEachVoxel(lo, hi, [&](size_t v) { ++Offsets[v]; });
+    }
     for (size_t v = 0; v < count; ++v)
       Offsets[v + 1] += Offsets[v];
     Ids.resize(Offsets[count]);
-    std::vector<uint32_t> fill(Offsets.begin(), Offsets.end() - 1);
     for (size_t t = 0; t < triangles.size(); ++t)
-      forEachVoxel(first[t], last[t], [&](size_t v) { Ids[fill[v]++] = static_cast<int>(t); });
-    First = std::move(first);
+    {
+      const auto [lo, hi] = voxelsOf(triangles[t].bbox());
+      forEachVoxel(lo, hi, [&](size_t v) { Ids[--Offsets[v]] = static_cast<int>(t); });
+    }
   }
 
   /// Calls visit(t) once for each triangle t listed in the voxels under `box` (among them
@@ -189,7 +190,8 @@ public:
             const int t = Ids[e];
             const auto& first = First[t];
             // Only from the first voxel of the query's that lists it.
-            if (i == std::max(first[0], lo[0]) && j == std::max(first[1], lo[1]) && k == std::max(first[2], lo[2]))
+            if (i == std::max<int>(first[0], lo[0]) && j == std::max<int>(first[1], lo[1]) &&
+                k == std::max<int>(first[2], lo[2]))
               visit(t);
           }
         }
@@ -201,10 +203,21 @@ private:
   static constexpr double IncidencesPerTriangle = 32; // the budget of the voxels' lists,
   static constexpr double MinIncidences = 1 << 20;    // and at least this (4 MB)
   static constexpr int Coarsenings = 4;               // tries, each with an eighth of the voxels
-  static constexpr double MaxVoxels = 1 << 22;
+  static constexpr double MaxVoxels = 1 << 20; // 4 MB of offsets
   static constexpr int MaxPerAxis = 1 << 10;
   static constexpr size_t MaxQueryVoxels = 64;
 
+  /// The lowest and highest voxel of a box on each axis.
+  std::pair<std::array<int, 3>, std::array<int, 3>> voxelsOf(const CGAL::Bbox_3& box) const
+  {
+    std::array<int, 3> lo, hi;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      lo[axis] = index(box.min(axis), axis);
+      hi[axis] = index(box.max(axis), axis);
+    }
+    return {lo, hi};
+  }
   int index(double x, int axis) const
   {
     const double u = (x - Bounds.min(axis)) * Scale[axis];
@@ -229,7 +242,7 @@ private:
   std::array<double, 3> Scale{0, 0, 0};
   std::vector<uint32_t> Offsets; // voxel v lists Ids[Offsets[v] .. Offsets[v + 1])
   std::vector<int> Ids;
-  std::vector<std::array<int, 3>> First; // each triangle's lowest voxel on each axis
+  std::vector<std::array<uint16_t, 3>> First; // each triangle's lowest voxel on each axis (< MaxPerAxis)
 };
 
 /// Inside test of one closed component.
