@@ -301,6 +301,64 @@ TEST(MeshOptimizer, LockedVerticesDoNotMove)
   EXPECT_GT(lockedSeen, 0);
 }
 
+TEST(SizingField, IsTheLeastLipschitzFieldBelowTheMeanEdgeLengths)
+{
+  // The sweep starts only from the edges that break the bound: its values must be, to
+  // the bit, those of relaxing every restricted edge until nothing changes, from each
+  // vertex's mean edge length (summed in the order of the cells) or the user's size.
+  for (double k : {0.01, 0.3, 1.0})
+  {
+    InternalMesh m(shapes::cylinder(0.5, 2.0, 24, 6), 120, 0.2);
+    SizingField sizing(k);
+    sizing.update(m.tr, m.criteria);
+    std::map<int, double> sum, expected;
+    std::map<int, int> count;
+    std::vector<std::pair<VertexHandle, VertexHandle>> edges;
+    for (auto c = m.tr.finite_cells_begin(); c != m.tr.finite_cells_end(); ++c)
+      if (isMeshTet(c))
+        for (int i = 0; i < 4; ++i)
+          for (int j = i + 1; j < 4; ++j)
+          {
+            const VertexHandle a = c->vertex(i), b = c->vertex(j);
+            const double l = distance(toVec(a->point()), toVec(b->point()));
+            for (VertexHandle x : {a, b})
+            {
+              sum[x->info().id] += l;
+              ++count[x->info().id];
+            }
+            edges.push_back({a, b});
+            edges.push_back({b, a});
+          }
+    std::map<int, VertexHandle> byId;
+    for (auto v = m.tr.finite_vertices_begin(); v != m.tr.finite_vertices_end(); ++v)
+    {
+      const int id = v->info().id;
+      byId[id] = v;
+      const double user = m.criteria.sizeAt(toVec(v->point()));
+      expected[id] = count[id] > 0 ? std::min(user, sum[id] / count[id]) : user;
+    }
+    int lowered = 0;
+    for (bool changed = true; changed;)
+    {
+      changed = false;
+      for (const auto& [a, b] : edges)
+      {
+        const double bound = expected[a->info().id] + k * distance(toVec(a->point()), toVec(b->point()));
+        if (bound < expected[b->info().id])
+        {
+          expected[b->info().id] = bound;
+          changed = true;
+          ++lowered;
+        }
+      }
+    }
+    if (k < 0.1)
+      EXPECT_GT(lowered, 50); // the bound binds: the sweep has work to do
+    for (const auto& [id, value] : expected)
+      EXPECT_EQ(SizingField::at(byId[id]), value) << "vertex " << id << ", K = " << k;
+  }
+}
+
 TEST(SizingField, IsKLipschitzOnEveryMeshEdgeAndCappedByTheCriteria)
 {
   for (double k : {0.3, 1.0})
