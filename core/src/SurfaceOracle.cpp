@@ -385,32 +385,24 @@ private:
 };
 
 /// CGAL's listing of all intersections (Listing_intersection_traits, the same traversal
-/// in the same order, the same exact intersection per triangle), with the box tests of
-/// the descent and a box test before each triangle made by LinearQueryBoxTest. Being
-/// conservative, they only let through boxes and triangles whose exact test then fails,
-/// so the hits are CGAL's, in CGAL's order. The gain is the test before each triangle:
-/// most queries (84% on the elephant) meet no triangle, and a box test is cheaper than
-/// the exact segment-triangle intersection CGAL computes for each leaf it reaches.
-template <class Tree, class Query, class Out>
+/// in the same order), with the box tests of the descent made by LinearQueryBoxTest and
+/// each leaf handed to `leaf` (the box test of its triangle, then CGAL's exact
+/// intersection). Being conservative, the box tests only let through boxes and triangles
+/// whose exact test then fails, so the hits are CGAL's, in CGAL's order. The gain is the
+/// test before each triangle: most queries (84% on the elephant) meet no triangle, and a
+/// box test is cheaper than the exact segment-triangle intersection CGAL computes for
+/// each leaf it reaches.
+template <class Tree, class Query, class Leaf>
 class FastBoxListingTraits
 {
 public:
-  FastBoxListingTraits(const Tree& tree, const Vec3& origin, const Vec3& direction, double tEnd, double margin,
-                       Out out)
-    : Traits(tree.traits())
-    , Box(origin, direction, tEnd, margin)
-    , Output(out)
+  FastBoxListingTraits(const LinearQueryBoxTest& box, Leaf& leaf)
+    : Box(box)
+    , LeafTest(leaf)
   {
   }
   constexpr bool go_further() const { return true; }
-  void intersection(const Query& query, const typename Tree::Primitive& primitive)
-  {
-    const Triangle& t = primitive.datum();
-    if (!Box.mayMeet(t.bbox()))
-      return;
-    if (auto hit = Traits.intersection_object()(query, primitive))
-      *Output++ = *hit;
-  }
+  void intersection(const Query&, const typename Tree::Primitive& primitive) { LeafTest(primitive); }
   template <class Node>
   bool do_intersect(const Query&, const Node& node) const
   {
@@ -418,9 +410,8 @@ public:
   }
 
 private:
-  const typename Tree::AABB_traits& Traits;
-  LinearQueryBoxTest Box;
-  Out Output;
+  const LinearQueryBoxTest& Box;
+  Leaf& LeafTest;
 };
 
 /// CGAL's all_intersected_primitives(box) (Listing_primitive_traits: the same traversal,
@@ -468,20 +459,19 @@ std::vector<SurfaceHit> linearHits(const TriangleTree& surface, const TriangleGr
   // (by parameter, then triangle) before they are used: the same hits either way.
   const LinearQueryBoxTest box(origin, direction, tEnd, boxMargin);
   const auto intersection = surface.tree.traits().intersection_object();
-  auto test = [&](int t) {
-    const auto it = surface.shapes.cbegin() + t;
-    if (box.mayMeet(it->bbox()))
-      if (auto hit = intersection(query, TriangleTree::Primitive(it)))
+  auto testTriangle = [&](const TriangleTree::Primitive& primitive) {
+    if (box.mayMeet(primitive.datum().bbox()))
+      if (auto hit = intersection(query, primitive))
         results.push_back(*hit);
   };
   bool listed = false;
   if constexpr (std::is_same_v<Query, Segment>)
-    listed = grid && grid->forEachNear(query.bbox(), test);
+    listed = grid && grid->forEachNear(query.bbox(), [&](int t) {
+               testTriangle(TriangleTree::Primitive(surface.shapes.cbegin() + t));
+             });
   if (!listed)
   {
-    using Out = std::back_insert_iterator<std::vector<Result>>;
-    FastBoxListingTraits<TriangleTree::Tree, Query, Out> traits(surface.tree, origin, direction, tEnd, boxMargin,
-                                                                std::back_inserter(results));
+    FastBoxListingTraits<TriangleTree::Tree, Query, decltype(testTriangle)> traits(box, testTriangle);
     surface.tree.traversal(query, traits);
   }
   const double len2 = dot(direction, direction);
