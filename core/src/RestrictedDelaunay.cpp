@@ -20,6 +20,14 @@ namespace {
 /// The six edges of a cell, as pairs of its vertex indices.
 constexpr int EdgeEnds[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
 
+/// The vertices of c with restricted edges, appended to `corners`.
+void addCorners(CellHandle c, std::vector<VertexHandle>& corners)
+{
+  for (int i = 0; i < 4; ++i)
+    if (c->vertex(i)->info().restrictedEdges > 0)
+      corners.push_back(c->vertex(i));
+}
+
 /// Each vertex once, by id.
 void sortUniqueById(std::vector<VertexHandle>& vertices)
 {
@@ -610,9 +618,7 @@ void RestrictedDelaunay::updateCreaseEdges(const std::vector<CellHandle>& fresh)
     const CellHandle c = fresh[k];
     if (Tr.is_infinite(c))
       continue;
-    for (int i = 0; i < 4; ++i)
-      if (c->vertex(i)->info().restrictedEdges > 0)
-        corners.push_back(c->vertex(i));
+    addCorners(c, corners);
     for (int e = 0; e < 6; ++e)
     {
       const int lower = edgeKey(c->vertex(EdgeEnds[e][0]), c->vertex(EdgeEnds[e][1])).first;
@@ -653,9 +659,7 @@ void RestrictedDelaunay::updateCreaseEdgesFrom(const std::vector<CellHandle>& fr
     if (Tr.is_infinite(c))
       continue;
     if (collectCorners)
-      for (int i = 0; i < 4; ++i)
-        if (c->vertex(i)->info().restrictedEdges > 0)
-          corners.push_back(c->vertex(i));
+      addCorners(c, corners);
     for (int e = 0; e < 6; ++e)
     {
       const EdgeKey key = edgeKey(c->vertex(EdgeEnds[e][0]), c->vertex(EdgeEnds[e][1]));
