@@ -322,16 +322,31 @@ void RestrictedDelaunay::raiseStarRadii(const std::vector<CellHandle>& fresh)
   }
 }
 
+namespace {
+// b's distances to the circumcenters round apart from a's (dualCreaseHit measures from a).
+constexpr double StarRadiusMargin = 1 + 1e-9;
+} // namespace
+
 bool RestrictedDelaunay::creaseOutOfReach(const Edge& e) const
 {
   // dualCreaseHit's first test with each endpoint's star radius for the edge's largest
   // circumradius (its cells are in both stars): decided without touching those cells.
-  const double margin = 1 + 1e-9; // b's distances to the circumcenters round apart from a's
   auto outOfReach = [&](VertexHandle v) {
     const double radius = v->info().starRadius;
-    return radius < std::numeric_limits<double>::infinity() && creaseDistance(v) > radius * margin;
+    return radius < std::numeric_limits<double>::infinity() && creaseDistance(v) > radius * StarRadiusMargin;
   };
   return outOfReach(e.first->vertex(e.second)) || outOfReach(e.first->vertex(e.third));
+}
+
+bool RestrictedDelaunay::staysUnrestricted(VertexHandle a, VertexHandle b) const
+{
+  // Read-only: a distance not yet known counts as near (the parallel test asks for it).
+  auto outOfReach = [](VertexHandle v) {
+    const VertexInfo& info = v->info();
+    return info.creaseDistance >= 0 && info.starRadius < std::numeric_limits<double>::infinity() &&
+           info.creaseDistance > info.starRadius * StarRadiusMargin;
+  };
+  return (a->info().restrictedEdges == 0 || b->info().restrictedEdges == 0) && (outOfReach(a) || outOfReach(b));
 }
 
 void RestrictedDelaunay::countIncident(const EdgeRecord& e, int change)
@@ -662,7 +677,12 @@ void RestrictedDelaunay::updateCreaseEdgesFrom(const std::vector<CellHandle>& fr
       addCorners(c, corners);
     for (int e = 0; e < 6; ++e)
     {
-      const EdgeKey key = edgeKey(c->vertex(EdgeEnds[e][0]), c->vertex(EdgeEnds[e][1]));
+      const VertexHandle a = c->vertex(EdgeEnds[e][0]), b = c->vertex(EdgeEnds[e][1]);
+      // Most edges (three in four, on fandisk): the same for all its occurrences, so an
+      // edge kept is met first where it was before.
+      if (staysUnrestricted(a, b))
+        continue;
+      const EdgeKey key = edgeKey(a, b);
       if (everything || (key.first >= from && key.first < to))
         occurrences.push_back({(std::uint64_t(ordered(key.first)) << 32) | ordered(key.second),
                                static_cast<std::uint32_t>(6 * k + e)});

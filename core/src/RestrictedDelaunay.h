@@ -254,6 +254,10 @@ private:
   void raiseStarRadii(const std::vector<CellHandle>& fresh);
   /// The edge's dual face surely misses every crease, by its endpoints' star radii.
   bool creaseOutOfReach(const Edge& e) const;
+  /// Whether edge ab is not a restricted edge now (an endpoint has none) and cannot be
+  /// one after (creaseOutOfReach's test, from crease distances already known): its
+  /// update would change nothing, so it is left out before the dirty edges are sorted.
+  bool staysUnrestricted(VertexHandle a, VertexHandle b) const;
   void countIncident(const EdgeRecord& e, int change);
   /// recomputeFacetsAndEdges' edge part: the crease edges of the fresh cells, and those
   /// that went, between their vertices.
