@@ -57,11 +57,16 @@ void SizingField::update(const Delaunay& tr, const ResolvedCriteria& criteria)
     if (!isMeshTet(c))
       continue;
     for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < 4; ++j)
+      for (int j = i + 1; j < 4; ++j)
       {
+        // One length for both directions (|a - b| and |b - a| round alike).
         const VertexHandle a = c->vertex(i), b = c->vertex(j);
-        if (i != j && bound(s[a->info().id], toVec(a->point()), b) < s[b->info().id])
-          queue.push({s[a->info().id], a->info().id});
+        const double slack = K * distance(toVec(a->point()), toVec(b->point()));
+        const double sa = s[a->info().id], sb = s[b->info().id];
+        if (sa + slack < sb)
+          queue.push({sa, a->info().id});
+        if (sb + slack < sa)
+          queue.push({sb, b->info().id});
       }
   }
   std::vector<CellHandle> star;
