@@ -786,6 +786,17 @@ bool RestrictedDelaunay::starStaysDelaunay(VertexHandle v, const Point& p, std::
       // same answer from either side, so it is made from the one of the lower address.
       if (c->vertex(i) != v && n < c)
         continue;
+      // The facet opposite v borders a cell that stays: the test is symmetric (o outside
+      // the moved sphere exactly when p is outside n's), and n's cached sphere answers
+      // most of them without the predicate.
+      if (c->vertex(i) == v)
+      {
+        const int side = cachedSideOfSphere(n->info(), p);
+        if (side > 0)
+          continue;
+        if (side < 0)
+          return false;
+      }
       const VertexHandle opposite = n->vertex(n->index(c));
       const Point& o = opposite == v ? p : opposite->point();
       // Cospherical counts as a change: CGAL breaks such ties by a symbolic perturbation
