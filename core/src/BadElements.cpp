@@ -100,6 +100,7 @@ public:
 
   BadElements run()
   {
+    scanCells();
     collectEdges();
     collectFacets();
     if (Criteria.diskCondition())
@@ -107,7 +108,6 @@ public:
       checkSurfaceDisks();
       checkCreaseDisks();
     }
-    collectTets();
     auto worstFirst = [](const SteinerCandidate& a, const SteinerCandidate& b) {
       return a.score != b.score ? a.score > b.score : a.order < b.order;
     };
@@ -153,7 +153,7 @@ private:
 
   void collectFacets()
   {
-    for (const Facet& f : Rdt.restrictedFacets())
+    for (const Facet& f : RestrictedFacets)
     {
       // Facets are recomputed each scan: there are few of them (the surface), and a
       // cache would cost every cell four more records' worth of memory.
@@ -241,35 +241,49 @@ private:
     }
   }
 
-  void collectTets()
+  /// One pass over the cells, in container order (on a large mesh each pass is a read
+  /// of all of them from memory): the restricted facets as restrictedFacets() lists them,
+  /// and the bad restricted tets in cell order.
+  void scanCells()
   {
     const Delaunay& tr = Rdt.triangulation();
-    for (auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c)
+    for (auto it = tr.all_cells_begin(); it != tr.all_cells_end(); ++it)
     {
-      if (!RestrictedDelaunay::isRestrictedTet(c))
-        continue;
-      CellInfo& info = c->info();
-      double s = 0;
-      if (Token != 0 && info.badnessToken == Token)
-        s = info.badness;
-      else
-      {
-        s = tetBadness(c, Criteria);
-        if (Token != 0)
-        {
-          info.badness = s;
-          info.badnessToken = Token;
-        }
-      }
-      if (s > 1)
-        Result.tets.push_back({c, s});
+      const CellHandle c = it;
+      for (int i = 0; i < 4; ++i)
+        if (RestrictedDelaunay::listsFacet(c, i))
+          RestrictedFacets.emplace_back(c, i);
+      if (!tr.is_infinite(c))
+        collectTet(c);
     }
+  }
+
+  void collectTet(CellHandle c)
+  {
+    if (!RestrictedDelaunay::isRestrictedTet(c))
+      return;
+    CellInfo& info = c->info();
+    double s = 0;
+    if (Token != 0 && info.badnessToken == Token)
+      s = info.badness;
+    else
+    {
+      s = tetBadness(c, Criteria);
+      if (Token != 0)
+      {
+        info.badness = s;
+        info.badnessToken = Token;
+      }
+    }
+    if (s > 1)
+      Result.tets.push_back({c, s});
   }
 
   const RestrictedDelaunay& Rdt;
   const ResolvedCriteria& Criteria;
   const PscMembership& Membership;
   const unsigned Token;
+  std::vector<Facet> RestrictedFacets;
   std::vector<FacetView> Facets;
   BadElements Result;
   int Order = 0;

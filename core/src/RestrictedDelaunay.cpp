@@ -1183,7 +1183,7 @@ std::vector<Facet> RestrictedDelaunay::restrictedFacets() const
   {
     const CellHandle c = it;
     for (int i = 0; i < 4; ++i)
-      if (c->info().facets[i].restricted && !(c->neighbor(i) < c))
+      if (listsFacet(c, i))
         result.emplace_back(c, i);
   }
   return result;

@@ -179,6 +179,9 @@ public:
   /// Each restricted facet once, as (cell, index) with the cell of the lower address
   /// order as CGAL's finite-facet iteration gives it.
   std::vector<Facet> restrictedFacets() const;
+  /// Whether restrictedFacets() lists facet (c, i): restricted, and c not after its
+  /// neighbour (a scan of the cells in container order lists them as it does).
+  static bool listsFacet(CellHandle c, int i) { return c->info().facets[i].restricted && !(c->neighbor(i) < c); }
   const std::map<EdgeKey, EdgeRecord>& restrictedEdges() const { return Edges; }
   const EdgeRecord* restrictedEdge(VertexHandle a, VertexHandle b) const;
 
