@@ -2,6 +2,7 @@
 #include "VertexRelocation.h"
 
 #include "CachedSphere.h"
+#include "ContainerOrder.h"
 #include "RobustCircumcenter.h"
 
 #include "isotet/SurfaceOracle.h"
@@ -399,23 +400,16 @@ void RestrictedDelaunay::update()
 
 std::vector<CellHandle> RestrictedDelaunay::pendingCells() const
 {
-  const auto& container = Tr.tds().cells();
-  std::vector<std::pair<size_t, CellHandle>> found;
-  std::vector<CellHandle> star;
+  std::vector<CellHandle> cells, star;
   for (VertexHandle v : Pending)
   {
     star.clear();
     Tr.incident_cells(v, std::back_inserter(star));
     for (CellHandle c : star)
       if (!c->info().valid)
-        found.emplace_back(container.index(c), c);
+        cells.push_back(c);
   }
-  std::sort(found.begin(), found.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-  std::vector<CellHandle> cells;
-  cells.reserve(found.size());
-  for (size_t k = 0; k < found.size(); ++k)
-    if (k == 0 || found[k].first != found[k - 1].first)
-      cells.push_back(found[k].second);
+  sortInContainerOrder(Tr.tds().cells(), cells);
   return cells;
 }
 

@@ -3,6 +3,7 @@
 // in parallel or not, equals a fresh computation; cached badness equals recomputed
 // badness; and the mesh does not depend on the thread count.
 #include "../../core/src/BadElements.h"
+#include "../../core/src/ContainerOrder.h"
 #include "../../core/src/Optimizer.h"
 #include "../../core/src/PscMembership.h"
 #include "InternalMeshHarness.h"
@@ -15,6 +16,7 @@
 #include <array>
 #include <limits>
 #include <map>
+#include <random>
 #include <set>
 
 namespace isotet::testing {
@@ -648,6 +650,50 @@ TEST(DeferredCreaseEdges, TakenByRangesOfVertexIdsAreTheOnesAllAtOnceLeave)
   EXPECT_NE(creaseEdges(split), before) << "the moves should change crease edges, or the comparison tests nothing";
   expectSameCreaseEdges(split, whole);
   EXPECT_EQ(compareWithFreshComputation(split).total(), 0);
+}
+
+TEST(ContainerOrder, IsTheOrderOfCgalsIndexAfterInsertionsAndRemovals)
+{
+  // Enough cells for many blocks, and removals so that new cells reuse freed slots
+  // scattered over the blocks, as refinement's batches do.
+  detail::Delaunay tr;
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> coordinate(0.0, 1.0);
+  std::vector<detail::VertexHandle> vertices;
+  for (int k = 0; k < 4000; ++k)
+    vertices.push_back(tr.insert(detail::Point(coordinate(random), coordinate(random), coordinate(random))));
+  for (int k = 0; k < 4000; k += 3)
+    tr.remove(vertices[k]);
+  for (int k = 0; k < 1000; ++k)
+    tr.insert(detail::Point(coordinate(random), coordinate(random), coordinate(random)));
+  const auto& container = tr.tds().cells();
+  ASSERT_GT(container.size(), 20000u);
+
+  std::vector<detail::CellHandle> all;
+  for (auto c = tr.all_cells_begin(); c != tr.all_cells_end(); ++c)
+    all.push_back(c);
+  // A random sample with repeats, in random order.
+  std::vector<detail::CellHandle> sample;
+  std::uniform_int_distribution<size_t> pick(0, all.size() - 1);
+  for (int k = 0; k < 6000; ++k)
+    sample.push_back(all[pick(random)]);
+  std::vector<std::pair<size_t, detail::CellHandle>> expected;
+  for (detail::CellHandle c : sample)
+    expected.emplace_back(container.index(c), c);
+  std::sort(expected.begin(), expected.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  expected.erase(std::unique(expected.begin(), expected.end(),
+                             [](const auto& x, const auto& y) { return x.first == y.first; }),
+                 expected.end());
+
+  detail::sortInContainerOrder(container, sample);
+  ASSERT_EQ(sample.size(), expected.size());
+  for (size_t k = 0; k < sample.size(); ++k)
+    ASSERT_EQ(sample[k], expected[k].second) << "position " << k;
+  // Every cell, in iteration order: the order a scan of all cells meets them.
+  std::vector<detail::CellHandle> shuffled = all;
+  std::shuffle(shuffled.begin(), shuffled.end(), random);
+  detail::sortInContainerOrder(container, shuffled);
+  EXPECT_EQ(shuffled, all);
 }
 
 TEST(Threads, TheSameSeedGivesTheSameMeshWithOneAndTwoThreads)
