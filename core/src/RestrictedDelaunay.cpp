@@ -21,11 +21,20 @@ namespace {
 /// The six edges of a cell, as pairs of its vertex indices.
 constexpr int EdgeEnds[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
 
-/// The vertices of c with restricted edges, appended to `corners`.
-void addCorners(CellHandle c, std::vector<VertexHandle>& corners)
+/// Bits of a fresh cell's summary (RestrictedDelaunay::summarizeFreshCells).
+namespace CellFlags {
+constexpr std::uint16_t Infinite = 1u << 10;
+/// Edge e (EdgeEnds) stays unrestricted (staysUnrestricted).
+constexpr std::uint16_t stays(int e) { return std::uint16_t(1u << e); }
+/// Vertex i has restricted edges: a corner.
+constexpr std::uint16_t corner(int i) { return std::uint16_t(1u << (6 + i)); }
+} // namespace CellFlags
+
+/// The corners of c (from its flags), appended to `corners`.
+void addCorners(CellHandle c, std::uint16_t flags, std::vector<VertexHandle>& corners)
 {
   for (int i = 0; i < 4; ++i)
-    if (c->vertex(i)->info().restrictedEdges > 0)
+    if (flags & CellFlags::corner(i))
       corners.push_back(c->vertex(i));
 }
 
@@ -533,7 +542,9 @@ void RestrictedDelaunay::updateDeferredCreaseEdges()
   for (const auto& [c, stamp] : EdgesPending)
     if (container.is_used(c) && c->time_stamp() == stamp && c->info().edgeMove >= FirstDeferredMove)
       cells.push_back(c);
-  EdgesPending.clear();
+  // Its memory too (a pass's cells, 16 bytes each): the update below holds its own
+  // summaries of them, and a pass refills the list at a fraction of its cost.
+  std::vector<std::pair<CellHandle, std::size_t>>().swap(EdgesPending);
   // The last move first, each move's cells in its order: an edge is then met first in
   // the cell that the last move around it would have circulated it from, and its crease
   // point comes out to the bit as that move would have left it (the point of a fan
@@ -553,20 +564,54 @@ void RestrictedDelaunay::updateDeferredCreaseEdges()
     updateCreaseEdges(cells);
 }
 
-std::vector<std::pair<int, int>> RestrictedDelaunay::edgeKeyRanges(const std::vector<CellHandle>& fresh) const
+RestrictedDelaunay::FreshCellSummary RestrictedDelaunay::summarizeFreshCells(const std::vector<CellHandle>& fresh) const
 {
+  FreshCellSummary summary;
+  std::vector<std::array<int, 4>>& ids = summary.ids;
+  std::vector<std::uint16_t>& flags = summary.flags;
+  ids.resize(fresh.size());
+  flags.resize(fresh.size());
+  // Read-only on the mesh (staysUnrestricted takes unknown distances as near): each
+  // index writes its own entries.
+  Pool.forEach(fresh.size(), [&](size_t k) {
+    const CellHandle c = fresh[k];
+    if (Tr.is_infinite(c))
+    {
+      flags[k] = CellFlags::Infinite;
+      return;
+    }
+    std::uint16_t f = 0;
+    for (int i = 0; i < 4; ++i)
+    {
+      const VertexInfo& info = c->vertex(i)->info();
+      ids[k][i] = info.id;
+      if (info.restrictedEdges > 0)
+        f |= CellFlags::corner(i);
+    }
+    for (int e = 0; e < 6; ++e)
+      if (staysUnrestricted(c->vertex(EdgeEnds[e][0]), c->vertex(EdgeEnds[e][1])))
+        f |= CellFlags::stays(e);
+    flags[k] = f;
+  });
+  return summary;
+}
+
+std::vector<std::pair<int, int>> RestrictedDelaunay::edgeKeyRanges(const FreshCellSummary& summary) const
+{
+  const std::vector<std::array<int, 4>>& ids = summary.ids;
+  const std::vector<std::uint16_t>& flags = summary.flags;
   const std::pair<int, int> everything{std::numeric_limits<int>::min(), std::numeric_limits<int>::max()};
-  if (6 * fresh.size() <= MostEdgeOccurrences)
+  if (6 * ids.size() <= MostEdgeOccurrences)
     return {everything};
   // A histogram of the edges' lower ids, in at most 65536 buckets of ids, split where a
   // range would pass the bound (a bucket holds the edges of a few vertices).
   int lowest = std::numeric_limits<int>::max(), highest = std::numeric_limits<int>::min();
-  for (CellHandle c : fresh)
-    if (!Tr.is_infinite(c))
+  for (size_t k = 0; k < ids.size(); ++k)
+    if (!(flags[k] & CellFlags::Infinite))
       for (int i = 0; i < 4; ++i)
       {
-        lowest = std::min(lowest, c->vertex(i)->info().id);
-        highest = std::max(highest, c->vertex(i)->info().id);
+        lowest = std::min(lowest, ids[k][i]);
+        highest = std::max(highest, ids[k][i]);
       }
   if (lowest > highest)
     return {everything};
@@ -574,11 +619,10 @@ std::vector<std::pair<int, int>> RestrictedDelaunay::edgeKeyRanges(const std::ve
   while (((static_cast<std::int64_t>(highest) - lowest) >> shift) >= 65536)
     ++shift;
   std::vector<size_t> counts(((static_cast<std::int64_t>(highest) - lowest) >> shift) + 1, 0);
-  for (CellHandle c : fresh)
-    if (!Tr.is_infinite(c))
+  for (size_t k = 0; k < ids.size(); ++k)
+    if (!(flags[k] & CellFlags::Infinite))
       for (int e = 0; e < 6; ++e)
-        ++counts[(static_cast<std::int64_t>(edgeKey(c->vertex(EdgeEnds[e][0]), c->vertex(EdgeEnds[e][1])).first) -
-                  lowest) >>
+        ++counts[(static_cast<std::int64_t>(std::min(ids[k][EdgeEnds[e][0]], ids[k][EdgeEnds[e][1]])) - lowest) >>
                  shift];
   std::vector<std::pair<int, int>> ranges;
   int from = std::numeric_limits<int>::min();
@@ -611,10 +655,13 @@ void RestrictedDelaunay::updateCreaseEdges(const std::vector<CellHandle>& fresh)
   // ranges one after the other leave what the whole at once would.
   std::vector<VertexHandle>& corners = Scratch.corners; // vertices of fresh cells with restricted edges
   corners.clear();
-  const std::vector<std::pair<int, int>> ranges = edgeKeyRanges(fresh);
+  const FreshCellSummary summary = summarizeFreshCells(fresh);
+  const std::vector<std::array<int, 4>>& ids = summary.ids;
+  const std::vector<std::uint16_t>& flags = summary.flags;
+  const std::vector<std::pair<int, int>> ranges = edgeKeyRanges(summary);
   if (ranges.size() == 1)
   {
-    updateCreaseEdgesFrom(fresh, nullptr, ranges[0].first, ranges[0].second, true);
+    updateCreaseEdgesFrom(fresh, summary, nullptr, ranges[0].first, ranges[0].second, true);
     return;
   }
   ++SplitEdgeUpdates;
@@ -624,13 +671,12 @@ void RestrictedDelaunay::updateCreaseEdges(const std::vector<CellHandle>& fresh)
   std::vector<std::vector<std::uint32_t>> members(ranges.size());
   for (size_t k = 0; k < fresh.size(); ++k)
   {
-    const CellHandle c = fresh[k];
-    if (Tr.is_infinite(c))
+    if (flags[k] & CellFlags::Infinite)
       continue;
-    addCorners(c, corners);
+    addCorners(fresh[k], flags[k], corners);
     for (int e = 0; e < 6; ++e)
     {
-      const int lower = edgeKey(c->vertex(EdgeEnds[e][0]), c->vertex(EdgeEnds[e][1])).first;
+      const int lower = std::min(ids[k][EdgeEnds[e][0]], ids[k][EdgeEnds[e][1]]);
       const size_t r = std::upper_bound(ranges.begin(), ranges.end(), lower,
                                         [](int id, const std::pair<int, int>& range) { return id < range.first; }) -
                        ranges.begin() - 1;
@@ -640,10 +686,10 @@ void RestrictedDelaunay::updateCreaseEdges(const std::vector<CellHandle>& fresh)
   }
   sortUniqueById(corners);
   for (size_t r = 0; r < ranges.size(); ++r)
-    updateCreaseEdgesFrom(fresh, &members[r], ranges[r].first, ranges[r].second, false);
+    updateCreaseEdgesFrom(fresh, summary, &members[r], ranges[r].first, ranges[r].second, false);
 }
 
-void RestrictedDelaunay::updateCreaseEdgesFrom(const std::vector<CellHandle>& fresh,
+void RestrictedDelaunay::updateCreaseEdgesFrom(const std::vector<CellHandle>& fresh, const FreshCellSummary& summary,
                                                const std::vector<std::uint32_t>* cells, int from, int to,
                                                bool collectCorners)
 {
@@ -660,23 +706,25 @@ void RestrictedDelaunay::updateCreaseEdgesFrom(const std::vector<CellHandle>& fr
   occurrences.clear();
   occurrences.reserve(everything ? 6 * fresh.size() : MostEdgeOccurrences);
   std::vector<VertexHandle>& corners = Scratch.corners;
+  const std::vector<std::array<int, 4>>& ids = summary.ids;
+  const std::vector<std::uint16_t>& flags = summary.flags;
   const size_t visited = cells ? cells->size() : fresh.size();
   for (size_t m = 0; m < visited; ++m)
   {
     const size_t k = cells ? (*cells)[m] : m;
-    const CellHandle c = fresh[k];
-    if (Tr.is_infinite(c))
+    if (flags[k] & CellFlags::Infinite)
       continue;
     if (collectCorners)
-      addCorners(c, corners);
+      addCorners(fresh[k], flags[k], corners);
     for (int e = 0; e < 6; ++e)
     {
-      const VertexHandle a = c->vertex(EdgeEnds[e][0]), b = c->vertex(EdgeEnds[e][1]);
       // Most edges (three in four, on fandisk): the same for all its occurrences, so an
-      // edge kept is met first where it was before.
-      if (staysUnrestricted(a, b))
+      // edge kept is met first where it was before. Judged before the first range
+      // changes any count: an edge it leaves out is not restricted, and would be found
+      // not to be (its dual face out of reach), so a later judgement changes nothing.
+      if (flags[k] & CellFlags::stays(e))
         continue;
-      const EdgeKey key = edgeKey(a, b);
+      const EdgeKey key = std::minmax(ids[k][EdgeEnds[e][0]], ids[k][EdgeEnds[e][1]]);
       if (everything || (key.first >= from && key.first < to))
         occurrences.push_back({(std::uint64_t(ordered(key.first)) << 32) | ordered(key.second),
                                static_cast<std::uint32_t>(6 * k + e)});

@@ -265,15 +265,26 @@ private:
   /// recomputeFacetsAndEdges' edge part: the crease edges of the fresh cells, and those
   /// that went, between their vertices.
   void updateCreaseEdges(const std::vector<CellHandle>& fresh);
+  /// What the edge update reads of the fresh cells' vertices, read once (in parallel):
+  /// the passes below then read two small arrays in order instead of four vertex records
+  /// at random places in memory each (after an optimizer pass, a million cells). It
+  /// lives for one update only: after an optimizer pass it is 18 bytes a cell.
+  struct FreshCellSummary
+  {
+    std::vector<std::array<int, 4>> ids; ///< each fresh cell's vertex ids
+    /// Its flags (CellFlags in the .cpp): infinite; which edges stay unrestricted; which
+    /// vertices are corners (have restricted edges, before any count changes).
+    std::vector<std::uint16_t> flags;
+  };
+  FreshCellSummary summarizeFreshCells(const std::vector<CellHandle>& fresh) const;
   /// Ranges [from, to) of lower vertex ids that split the fresh cells' edges into parts
   /// of at most MostEdgeOccurrences (one range for all, when they are fewer).
-  std::vector<std::pair<int, int>> edgeKeyRanges(const std::vector<CellHandle>& fresh) const;
+  std::vector<std::pair<int, int>> edgeKeyRanges(const FreshCellSummary& summary) const;
   /// updateCreaseEdges for the edges whose lower id is in [from, to), met in `cells` (the
   /// indices in `fresh` of the cells with such edges, in order; null: all of them). With
-  /// `collectCorners`, it also collects the vertices with restricted edges (before any
-  /// count changes); otherwise the caller has.
-  void updateCreaseEdgesFrom(const std::vector<CellHandle>& fresh, const std::vector<std::uint32_t>* cells, int from,
-                             int to, bool collectCorners);
+  /// `collectCorners`, it also collects the corners; otherwise the caller has.
+  void updateCreaseEdgesFrom(const std::vector<CellHandle>& fresh, const FreshCellSummary& summary,
+                             const std::vector<std::uint32_t>* cells, int from, int to, bool collectCorners);
   /// Stores a restricted edge's record (new or changed).
   void keepEdge(const EdgeKey& key, const EdgeRecord& record);
   std::map<EdgeKey, EdgeRecord>::iterator forget(std::map<EdgeKey, EdgeRecord>::iterator it);
