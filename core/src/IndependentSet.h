@@ -68,8 +68,7 @@ class IndependentSetBuilder
 {
 public:
   IndependentSetBuilder(const RestrictedDelaunay& rdt, std::mt19937& random, int choices = 20)
-    : Rdt(rdt)
-    , Placement(rdt)
+    : Placement(rdt)
     , Random(random)
     , Choices(choices)
   {
@@ -86,7 +85,6 @@ private:
   /// The order in which the multiple choice draws the tets from `pool` with `engine`.
   static std::vector<BadTet> drawOrder(std::vector<BadTet> pool, std::mt19937& engine);
 
-  const RestrictedDelaunay& Rdt;
   SteinerPlacement Placement;
   std::mt19937& Random;
   int Choices;

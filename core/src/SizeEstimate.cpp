@@ -28,12 +28,15 @@ constexpr double OptimizedVertexFactor = 0.87;
 // Tets per vertex, fitted likewise (within 11%): in volume, and on the boundary.
 constexpr double TetsPerVolumeVertex = 5.94;
 constexpr double TetsPerSurfaceVertex = 2.40;
-// Time on the reference machine (2 cores, meshing on one): seconds for a thousand
-// vertices. Refinement alone grows like n^1.13 (fandisk 5% to 1%); the full pipeline,
-// whose optimization dominates, about linearly (1.8-3.9 s per thousand at 5% and 2%).
-constexpr double SecondsPerKiloVertexOptimized = 2.7;
-constexpr double SecondsPerKiloVertexRefinement = 0.45;
-constexpr double RefinementTimeExponent = 1.13;
+// Time on the reference machine (2 cores, both meshing), measured 2026-12-23 (issue 10's
+// speed work had made the older constants 5-8 times too long): seconds for a thousand
+// vertices. Refinement alone grows like n^1.1 (fandisk: 3.1 s for 34.6 K vertices at 2%,
+// 29 s for 258 K at 1%); the full pipeline, whose optimization dominates, about linearly
+// (0.36-0.48 s per thousand on fandisk from 5% to 1,147,655 tets; the elephant at 5%,
+// whose perturbation tries many moves, 0.94).
+constexpr double SecondsPerKiloVertexOptimized = 0.45;
+constexpr double SecondsPerKiloVertexRefinement = 0.065;
+constexpr double RefinementTimeExponent = 1.1;
 // Peak memory: a base (VTK, CGAL, the input's trees) and a slope, both measured.
 constexpr double MegabytesPerKiloVertex = 2.2;
 constexpr double BaseMegabytes = 50;
