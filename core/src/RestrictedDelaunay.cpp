@@ -30,6 +30,12 @@ constexpr std::uint16_t stays(int e) { return std::uint16_t(1u << e); }
 constexpr std::uint16_t corner(int i) { return std::uint16_t(1u << (6 + i)); }
 } // namespace CellFlags
 
+/// Edge e (EdgeEnds) of a fresh cell as edgeKey gives it, from the ids its summary keeps.
+EdgeKey summaryEdgeKey(const std::array<int, 4>& ids, int e)
+{
+  return std::minmax(ids[EdgeEnds[e][0]], ids[EdgeEnds[e][1]]);
+}
+
 /// The corners of c (from its flags), appended to `corners`.
 void addCorners(CellHandle c, std::uint16_t flags, std::vector<VertexHandle>& corners)
 {
@@ -622,8 +628,7 @@ std::vector<std::pair<int, int>> RestrictedDelaunay::edgeKeyRanges(const FreshCe
   for (size_t k = 0; k < ids.size(); ++k)
     if (!(flags[k] & CellFlags::Infinite))
       for (int e = 0; e < 6; ++e)
-        ++counts[(static_cast<std::int64_t>(std::min(ids[k][EdgeEnds[e][0]], ids[k][EdgeEnds[e][1]])) - lowest) >>
-                 shift];
+        ++counts[(static_cast<std::int64_t>(summaryEdgeKey(ids[k], e).first) - lowest) >> shift];
   std::vector<std::pair<int, int>> ranges;
   int from = std::numeric_limits<int>::min();
   size_t inRange = 0;
@@ -676,7 +681,7 @@ void RestrictedDelaunay::updateCreaseEdges(const std::vector<CellHandle>& fresh)
     addCorners(fresh[k], flags[k], corners);
     for (int e = 0; e < 6; ++e)
     {
-      const int lower = std::min(ids[k][EdgeEnds[e][0]], ids[k][EdgeEnds[e][1]]);
+      const int lower = summaryEdgeKey(ids[k], e).first;
       const size_t r = std::upper_bound(ranges.begin(), ranges.end(), lower,
                                         [](int id, const std::pair<int, int>& range) { return id < range.first; }) -
                        ranges.begin() - 1;
@@ -724,7 +729,7 @@ void RestrictedDelaunay::updateCreaseEdgesFrom(const std::vector<CellHandle>& fr
       // not to be (its dual face out of reach), so a later judgement changes nothing.
       if (flags[k] & CellFlags::stays(e))
         continue;
-      const EdgeKey key = std::minmax(ids[k][EdgeEnds[e][0]], ids[k][EdgeEnds[e][1]]);
+      const EdgeKey key = summaryEdgeKey(ids[k], e);
       if (everything || (key.first >= from && key.first < to))
         occurrences.push_back({(std::uint64_t(ordered(key.first)) << 32) | ordered(key.second),
                                static_cast<std::uint32_t>(6 * k + e)});
